@@ -28,14 +28,15 @@ struct cb_leg_geometry {
     float thigh;       /* m, hip to knee */
     float tibia;       /* m, knee to ankle */
     float foot_height; /* m, ankle axes to sole */
+    float fsr[2][2 * CB_FSR_PER_FOOT]; /* m, [cb_foot]: x y of each enum cb_fsr in the sole frame */
 };
 
 /* Returns the first enum cb_joint of a leg's 6 joints (CB_L_HIP_YAW_PITCH or
  * CB_R_HIP_YAW_PITCH). */
 int cb_kin_leg_base(int foot);
-/* The Nao V3.3 dimensions (shared/reference/nao-model.md). */
+/* The Nao V3.3 dimensions and FSR positions (shared/reference/nao-model.md). */
 void cb_leg_geometry_default(struct cb_leg_geometry *g);
-/* Reads the leg dimensions out of a loaded body (left leg). Returns 0, or -1
+/* Reads the leg dimensions (left leg) and both feet's FSR positions out of a loaded body. Returns 0, or -1
  * when the body has no leg joints. */
 int cb_leg_geometry_from_body(const struct cb_body *b, struct cb_leg_geometry *g);
 

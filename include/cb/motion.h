@@ -70,6 +70,7 @@ struct cb_motion_params {
     float odometry_gain[3];           /* x, y, theta factors on the kinematic odometry */
     float odometry_model[3];          /* 0..1 per x, y, theta: weight of the walk's executed-step model against the kinematics */
     float odometry_fsr_min;           /* N on both feet together to trust the FSRs for the support foot */
+    float odometry_gyro_yaw;          /* 0..1: weight of the yaw gyro's heading against the legs' (needs a 3-axis gyro) */
     struct cb_fall_params fall;
     struct cb_balance_params balance;
     struct cb_head_params head;
@@ -95,7 +96,8 @@ struct cb_motion {
     cb_time_us last;
     int started;
     int odo_support;                  /* enum cb_foot held on the ground, -1 before the first cycle */
-    struct cb_pose2d odo_foot;        /* the support sole in the odometry frame */
+    struct cb_transform3 odo_feet[2]; /* m, both soles in the torso frame at the last odometry cycle */
+    float odo_tilt[2];                /* rad, the board's roll and pitch then */
     struct cb_motion_stand stand;
     struct cb_cpg_walk cpg;
     struct cb_sine_walk sine;

@@ -16,6 +16,13 @@ void cb_leg_geometry_default(struct cb_leg_geometry *g)
     g->thigh = 0.100f;
     g->tibia = 0.1029f;
     g->foot_height = 0.04511f;
+    static const float fsr[2][2 * CB_FSR_PER_FOOT] = {
+        {0.07025f, 0.0299f, 0.07025f, -0.0231f, -0.03025f, 0.0299f, -0.02965f, -0.0191f},
+        {0.07025f, 0.0231f, 0.07025f, -0.0299f, -0.03025f, 0.0191f, -0.02965f, -0.0299f},
+    };
+    for (int f = 0; f < 2; f++)
+        for (int i = 0; i < 2 * CB_FSR_PER_FOOT; i++)
+            g->fsr[f][i] = fsr[f][i];
 }
 
 int cb_leg_geometry_from_body(const struct cb_body *b, struct cb_leg_geometry *g)
@@ -30,6 +37,11 @@ int cb_leg_geometry_from_body(const struct cb_body *b, struct cb_leg_geometry *g
     g->thigh = -b->links[knee].anchor.z;
     g->tibia = -b->links[ankle].anchor.z;
     g->foot_height = -b->sole_z;
+    for (int f = 0; f < 2; f++)
+        for (int i = 0; i < CB_FSR_PER_FOOT; i++) {
+            g->fsr[f][2 * i] = b->fsr[f][i].x;
+            g->fsr[f][2 * i + 1] = b->fsr[f][i].y;
+        }
     return 0;
 }
 

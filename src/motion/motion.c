@@ -20,6 +20,7 @@ static const struct cb_param_desc motion_params[] = {
     PA("odometry", "gain", odometry_gain, 3, 0.0, 2.0),
     PA("odometry", "model", odometry_model, 3, 0.0, 1.0),
     P("odometry", "fsr_min", odometry_fsr_min, 0.0, 100.0),
+    P("odometry", "gyro_yaw", odometry_gyro_yaw, 0.0, 1.0),
     P("fall", "angle", fall.fall_angle, 0.1, 1.6),
     P("fall", "falling_angle", fall.falling_angle, 0.05, 1.6),
     P("fall", "falling_rate", fall.falling_rate, 0.0, 20.0),
@@ -49,6 +50,8 @@ static const struct cb_param_desc motion_params[] = {
     P("legs", "thigh", legs.thigh, 0.01, 0.3),
     P("legs", "tibia", legs.tibia, 0.01, 0.3),
     P("legs", "foot_height", legs.foot_height, 0.0, 0.2),
+    PA("legs", "fsr_left", legs.fsr[0], 2 * CB_FSR_PER_FOOT, -0.2, 0.2),
+    PA("legs", "fsr_right", legs.fsr[1], 2 * CB_FSR_PER_FOOT, -0.2, 0.2),
 };
 
 const struct cb_param_table cb_motion_param_table = {
@@ -99,8 +102,10 @@ void cb_motion_default_params(struct cb_motion_params *p)
     p->stand_time = 1.0f;
     p->transition_time = 0.3f;
     p->odometry_gain[0] = p->odometry_gain[1] = p->odometry_gain[2] = 1.0f;
-    p->odometry_model[0] = p->odometry_model[1] = p->odometry_model[2] = 0.5f;
+    p->odometry_model[0] = p->odometry_model[1] = 0.5f;
+    p->odometry_model[2] = 0.0f; /* the gyro measures the turn, slips included */
     p->odometry_fsr_min = 5.0f;
+    p->odometry_gyro_yaw = 1.0f;
     p->fall.fall_angle = 0.8f;
     p->fall.falling_angle = 0.5f;
     p->fall.falling_rate = 1.0f;
@@ -259,15 +264,67 @@ static int is_getup(const struct cb_motion *m)
     return m->engine == CB_ENGINE_KEYFRAME && (m->special == CB_SPECIAL_GETUP_FRONT || m->special == CB_SPECIAL_GETUP_BACK);
 }
 
-static struct cb_pose2d planar(const struct cb_transform3 *t)
+/* The yaw (rad) of a frame's x axis about the parent's z. */
+static float yaw_of(const struct cb_transform3 *t)
 {
-    return cb_pose2d_make(t->trans.x, t->trans.y, atan2f(t->rot.m[1][0], t->rot.m[0][0]));
+    return atan2f(t->rot.m[1][0], t->rot.m[0][0]);
 }
 
+/* The rate (rad/s) of the torso's heading (the yaw of its z-y-x angles) from
+ * the gyro and the board's roll and pitch; 0 without a yaw gyro. */
+static float gyro_heading_rate(const struct cb_sensors *s)
+{
+    float roll = s->torso_angle[0], cp = cosf(s->torso_angle[1]);
+    if (cp < 0.2f)
+        cp = 0.2f; /* near vertical the heading is undefined: the robot is falling anyway */
+    return (sinf(roll) * s->gyro[1] + cosf(roll) * s->gyro[2]) / cp;
+}
+
+/* The foot the robot stands on: the FSRs, else the engine's (hint), else the
+ * lower sole, else the last one. */
+static int support_foot(const struct cb_motion *m, const struct cb_motion_params *p, const struct cb_transform3 feet[2],
+                        const float load[2], int hint)
+{
+    if (load[0] + load[1] >= p->odometry_fsr_min && load[0] != load[1])
+        return load[0] > load[1] ? CB_FOOT_LEFT : CB_FOOT_RIGHT;
+    if (hint >= 0)
+        return hint;
+    if (fabsf(feet[0].trans.z - feet[1].trans.z) > 1e-3f)
+        return feet[0].trans.z < feet[1].trans.z ? CB_FOOT_LEFT : CB_FOOT_RIGHT;
+    return m->odo_support >= 0 ? m->odo_support : CB_FOOT_LEFT;
+}
+
+/* The centre of pressure (m, sole frame, z = 0) of foot f from its FSRs; the
+ * sole frame's origin when it carries nothing. */
+static struct cb_vec3 centre_of_pressure(const struct cb_motion_params *p, const struct cb_sensors *s, int f)
+{
+    float sum = 0.0f, x = 0.0f, y = 0.0f;
+    for (int i = 0; i < CB_FSR_PER_FOOT; i++) {
+        sum += s->fsr[f][i];
+        x += s->fsr[f][i] * p->legs.fsr[f][2 * i];
+        y += s->fsr[f][i] * p->legs.fsr[f][2 * i + 1];
+    }
+    return sum > 0.0f ? cb_vec3_make(x / sum, y / sum, 0.0f) : cb_vec3_make(0.0f, 0.0f, 0.0f);
+}
+
+/* The torso's orientation in the odometry frame: heading, then the board's pitch and roll. */
+static struct cb_mat3 torso_attitude(float heading, const float tilt[2])
+{
+    struct cb_mat3 z = cb_mat3_rot_z(heading), y = cb_mat3_rot_y(tilt[1]), x = cb_mat3_rot_x(tilt[0]);
+    struct cb_mat3 zy = cb_mat3_mul(&z, &y);
+    return cb_mat3_mul(&zy, &x);
+}
+
+/* One cycle of odometry. The support sole's point under its centre of
+ * pressure is held still on the ground from the last cycle to this one (a
+ * flat foot: any of its points; a foot rolling on its toe or pivoting on a
+ * corner: that point), and the torso is placed around it through the leg's
+ * forward kinematics and the torso's attitude (the board's roll and pitch,
+ * the heading). The heading turns by the legs' kinematics (the sole's yaw held
+ * still) and/or the yaw gyro (odometry_gyro_yaw). */
 static void odometry_update(struct cb_motion *m, const struct cb_motion_params *p, const struct cb_sensors *s,
                             const struct cb_engine_output *out, float dt)
 {
-    int hint = out->support;
     struct cb_transform3 feet[2];
     float load[2] = {0.0f, 0.0f};
     for (int f = 0; f < 2; f++) {
@@ -275,24 +332,19 @@ static void odometry_update(struct cb_motion *m, const struct cb_motion_params *
         for (int i = 0; i < CB_FSR_PER_FOOT; i++)
             load[f] += s->fsr[f][i];
     }
-    int support;
-    if (load[0] + load[1] >= p->odometry_fsr_min && load[0] != load[1])
-        support = load[0] > load[1] ? CB_FOOT_LEFT : CB_FOOT_RIGHT;
-    else if (hint >= 0)
-        support = hint;
-    else if (fabsf(feet[0].trans.z - feet[1].trans.z) > 1e-3f)
-        support = feet[0].trans.z < feet[1].trans.z ? CB_FOOT_LEFT : CB_FOOT_RIGHT;
-    else
-        support = m->odo_support >= 0 ? m->odo_support : CB_FOOT_LEFT;
-    struct cb_pose2d foot = planar(&feet[support]);
+    int support = support_foot(m, p, feet, load, out->support);
     struct cb_pose2d d = cb_pose2d_make(0.0f, 0.0f, 0.0f);
-    if (support == m->odo_support) {
-        /* The support sole stayed put: the torso is where the foot says. */
-        struct cb_pose2d torso = cb_pose2d_compose(m->odo_foot, cb_pose2d_invert(foot));
-        d = cb_pose2d_between(m->odometry.pose, torso);
-        d.x *= p->odometry_gain[0];
-        d.y *= p->odometry_gain[1];
-        d.theta *= p->odometry_gain[2];
+    if (m->odo_support >= 0) {
+        const struct cb_transform3 *before = &m->odo_feet[support];
+        float w = p->odometry_gyro_yaw;
+        float kin_turn = cb_angle_normalize(yaw_of(before) - yaw_of(&feet[support]));
+        d.theta = p->odometry_gain[2] * ((1.0f - w) * kin_turn + w * gyro_heading_rate(s) * dt);
+        struct cb_vec3 c = centre_of_pressure(p, s, support);
+        struct cb_mat3 r0 = torso_attitude(0.0f, m->odo_tilt), r1 = torso_attitude(d.theta, s->torso_angle);
+        struct cb_vec3 p0 = cb_transform3_apply(before, c), p1 = cb_transform3_apply(&feet[support], c);
+        struct cb_vec3 move = cb_vec3_sub(cb_mat3_apply(&r0, p0), cb_mat3_apply(&r1, p1));
+        d.x = p->odometry_gain[0] * move.x;
+        d.y = p->odometry_gain[1] * move.y;
     }
     if (out->has_rate) {
         /* The executed steps' model, weighted against the kinematics per axis. */
@@ -303,7 +355,10 @@ static void odometry_update(struct cb_motion *m, const struct cb_motion_params *
     m->odometry.pose = cb_pose2d_compose(m->odometry.pose, d);
     m->odometry.pose.theta = cb_angle_normalize(m->odometry.pose.theta);
     m->odo_support = support;
-    m->odo_foot = cb_pose2d_compose(m->odometry.pose, foot);
+    m->odo_feet[0] = feet[0];
+    m->odo_feet[1] = feet[1];
+    m->odo_tilt[0] = s->torso_angle[0];
+    m->odo_tilt[1] = s->torso_angle[1];
 }
 
 void cb_motion_step(struct cb_motion *m, const struct cb_motion_params *p, const struct cb_motion_request *req,

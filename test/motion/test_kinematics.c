@@ -53,6 +53,9 @@ static void test_default_geometry_equals_the_body_file(void **state)
     assert_near(b.thigh, g.thigh, 1e-6);
     assert_near(b.tibia, g.tibia, 1e-6);
     assert_near(b.foot_height, g.foot_height, 1e-6);
+    for (int f = 0; f < 2; f++)
+        for (int i = 0; i < 2 * CB_FSR_PER_FOOT; i++)
+            assert_near(b.fsr[f][i], g.fsr[f][i], 1e-6);
 }
 
 /* Straight legs: the sole lies 85 + 100 + 102.9 + 45.11 = 333.01 mm below the torso. */

@@ -1,6 +1,6 @@
 /* The motion manager: shipped config equals the defaults, engine switching at
  * safe points without joint jumps, fall -> safe fall -> get-up, limp, head
- * limits, kinematic odometry. The body tracks the targets perfectly here
+ * limits, odometry (kinematics, the toe or heel it stands on, the yaw gyro). The body tracks the targets perfectly here
  * (sensors.joint_angle = last targets) and the IMU is set by hand. */
 #include "cb_test.h"
 
@@ -192,15 +192,75 @@ static void test_forward_walk_odometry_moves_forward(void **state)
     assert_true(fabsf(r.o.pose.theta) < 0.2f);
 }
 
-static void test_turn_command_turns_the_odometry(void **state)
+/* Without the yaw gyro the legs' kinematics turn the odometry. */
+static void test_turn_command_turns_the_kinematic_odometry(void **state)
 {
     (void)state;
     struct rig r;
     rig_init(&r);
+    params.odometry_gyro_yaw = 0.0f;
     r.req.type = CB_MOTION_WALK;
     r.req.walk.vturn = 1.0f;
     run(&r, 150);
     assert_true(r.o.pose.theta > 0.3f); /* counter-clockwise, well before it could wrap */
+}
+
+/* Standing still, the yaw gyro alone turns the odometry: 0.5 rad/s for 2 s
+ * is 1 rad; with the torso pitched 0.3 rad the heading turns 1 / cos 0.3 times
+ * as fast (the gyro's z leans with the torso). */
+static void test_yaw_gyro_turns_the_odometry(void **state)
+{
+    (void)state;
+    struct rig r;
+    rig_init(&r);
+    run(&r, 10);
+    float t0 = r.o.pose.theta;
+    r.s.gyro[2] = 0.5f;
+    run(&r, 200);
+    assert_near(r.o.pose.theta - t0, 1.0, 1e-3);
+    r.s.torso_angle[1] = 0.3f;
+    run(&r, 1); /* the tilt changes: the legs' toe point moves, the heading does not care */
+    float t1 = r.o.pose.theta;
+    run(&r, 100);
+    assert_near(r.o.pose.theta - t1, 0.5 / cos(0.3), 1e-3);
+}
+
+/* The robot tips forward rigidly about its loaded left toe (joints still,
+ * the board's pitch 0 -> 0.1 rad): the torso moves so the toe stays where it
+ * was. */
+static void test_tipping_about_the_toe_keeps_the_toe_still(void **state)
+{
+    (void)state;
+    struct rig r;
+    rig_init(&r);
+    r.s.fsr[CB_FOOT_LEFT][CB_FSR_FRONT_LEFT] = 20.0f;
+    run(&r, 10);
+    struct cb_transform3 sole = cb_kin_foot_pose(&params.legs, r.s.joint_angle, CB_FOOT_LEFT);
+    struct cb_vec3 toe = cb_transform3_apply(
+        &sole, cb_vec3_make(params.legs.fsr[0][2 * CB_FSR_FRONT_LEFT], params.legs.fsr[0][2 * CB_FSR_FRONT_LEFT + 1], 0.0f));
+    struct cb_pose2d before = r.o.pose;
+    r.s.torso_angle[1] = 0.1f;
+    run(&r, 1);
+    /* where the toe is now: odometry pose, then the pitched torso */
+    struct cb_mat3 pitch = cb_mat3_rot_y(0.1f);
+    struct cb_vec3 t1 = cb_mat3_apply(&pitch, toe);
+    struct cb_vec2 w0 = cb_pose2d_transform(before, cb_vec2_make(toe.x, toe.y));
+    struct cb_vec2 w1 = cb_pose2d_transform(r.o.pose, cb_vec2_make(t1.x, t1.y));
+    assert_near(w1.x, w0.x, 1e-5);
+    assert_near(w1.y, w0.y, 1e-5);
+    /* the torso went forward: the toe is ~0.3 m below it, 0.1 rad of pitch swings it back ~3 cm */
+    assert_true(r.o.pose.x - before.x > 0.02f);
+}
+
+/* The shipped odometry uses the yaw gyro only on a body that has one. */
+static void test_shipped_gyro_yaw_needs_a_three_axis_gyro(void **state)
+{
+    (void)state;
+    static struct cb_body body;
+    struct cb_config_error err;
+    assert_int_equal(cb_body_load_file("config/nao_body.ini", &body, &err), 0);
+    cb_motion_default_params(&params);
+    assert_true(params.odometry_gyro_yaw == 0.0f || body.gyro_axes == 3);
 }
 
 /* With the model weight 1 on every axis the odometry is the CPG walk's own
@@ -252,7 +312,10 @@ int main(void)
         cmocka_unit_test(test_fall_runs_safe_fall_then_the_matching_get_up),
         cmocka_unit_test(test_lying_on_the_back_picks_the_back_get_up),
         cmocka_unit_test(test_forward_walk_odometry_moves_forward),
-        cmocka_unit_test(test_turn_command_turns_the_odometry),
+        cmocka_unit_test(test_turn_command_turns_the_kinematic_odometry),
+        cmocka_unit_test(test_yaw_gyro_turns_the_odometry),
+        cmocka_unit_test(test_tipping_about_the_toe_keeps_the_toe_still),
+        cmocka_unit_test(test_shipped_gyro_yaw_needs_a_three_axis_gyro),
         cmocka_unit_test(test_model_odometry_is_the_executed_step_rate),
         cmocka_unit_test(test_head_request_respects_the_shell),
     };
