@@ -17,12 +17,18 @@
  * switch into a walk blends the joint targets over transition_time so no
  * joint jumps; the stand and key-frame motions start from the current targets
  * themselves. The head engine drives the head during STAND and WALK; gyro
- * balance feedback is added to the legs during them. Odometry: the support
- * foot (FSRs, else the engine's, else the lower sole) is held fixed on the
- * ground and the torso's motion over it, from forward kinematics of the
- * measured joint angles, is summed into cb_odometry, blended per axis
- * (odometry_model) with the walk engine's model of its executed steps where
- * it has one (the CPG walk).
+ * balance feedback is added to the legs during them. Odometry, every cycle
+ * while upright: the support foot (FSRs, else the engine's, else the lower
+ * sole) is picked and the point of its sole under its centre of pressure
+ * (FSRs) is held still on the ground from the last cycle to this one; the
+ * torso is placed around it by forward kinematics of the measured joint
+ * angles and the torso's attitude (the board's roll and pitch, the
+ * heading), so a foot rolling on its toe or pivoting on a corner moves the
+ * torso as it does. The heading turns by the yaw gyro (odometry_gyro_yaw; it
+ * sees the soles turn on the carpet) and/or the legs' kinematics (the sole's
+ * yaw held still). The sum, scaled per axis (odometry_gain) and blended per
+ * axis (odometry_model) with the walk engine's model of its executed steps
+ * where it has one (the CPG walk), goes into cb_odometry.
  *
  * Configuration: config/motion.ini (cb_motion_param_table), config/walk.ini
  * (cb_walk_param_table, into params.walk) and the key-frame files

@@ -101,6 +101,7 @@ struct sim_robot {
     double fsr_acc[2][CB_FSR_PER_FOOT];
     double foot_force[2];             /* N, sole normal force, mean over the last cycle */
     int steps_acc;
+    double gyro_acc[3];               /* rad/s, the torso's angular velocity (torso frame) summed over those steps */
     dVector3 accel_vel;               /* velocity of the accelerometer point at the last cycle */
     int fallen;                       /* ground truth: torso tilt beyond fall_angle */
     int falls;                        /* transitions into fallen */

@@ -706,8 +706,15 @@ static void physics_step(struct sim_world *w)
         w->robots[r].angle_fresh = 0;
     measure_contacts(w);
     dJointGroupEmpty(w->contacts);
-    for (int r = 0; r < w->n_robots; r++)
-        w->robots[r].steps_acc++;
+    for (int r = 0; r < w->n_robots; r++) {
+        struct sim_robot *rb = &w->robots[r];
+        const dReal *av = dBodyGetAngularVel(rb->body[0]);
+        dVector3 wl;
+        dBodyVectorFromWorld(rb->body[0], av[0], av[1], av[2], wl);
+        for (int k = 0; k < 3; k++)
+            rb->gyro_acc[k] += wl[k];
+        rb->steps_acc++;
+    }
 }
 
 static float clampf(float v, float lim)
@@ -742,8 +749,14 @@ static void read_sensors(struct sim_world *w, struct sim_robot *rb, cb_time_us c
     dVector3 wl, v, a, al;
     const dReal *av = dBodyGetAngularVel(torso);
     dBodyVectorFromWorld(torso, av[0], av[1], av[2], wl);
-    for (int k = 0; k < 3; k++)
-        s->gyro[k] = clampf((float)wl[k] + cb_rng_gaussian(rng, 0.0f, b->gyro_noise), b->gyro_range);
+    /* The gyro's mean over the cycle (a MEMS gyro's own filter), not the last
+     * step's: a sample of the spiky rate at foot impacts makes its integral,
+     * the heading, wander (0.2-0.3 rad in 120 s of walking). */
+    for (int k = 0; k < 3; k++) {
+        double rate = rb->steps_acc > 0 ? rb->gyro_acc[k] / n : wl[k];
+        rb->gyro_acc[k] = 0;
+        s->gyro[k] = clampf((float)rate + cb_rng_gaussian(rng, 0.0f, b->gyro_noise), b->gyro_range);
+    }
     if (b->gyro_axes == 2)
         s->gyro[2] = 0.0f;
     /* Accelerometer: the proper acceleration of its point, from the velocity

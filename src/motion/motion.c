@@ -101,9 +101,12 @@ void cb_motion_default_params(struct cb_motion_params *p)
     p->stand_stiffness = 0.8f;
     p->stand_time = 1.0f;
     p->transition_time = 0.3f;
-    p->odometry_gain[0] = p->odometry_gain[1] = p->odometry_gain[2] = 1.0f;
-    p->odometry_model[0] = p->odometry_model[1] = 0.5f;
-    p->odometry_model[2] = 0.0f; /* the gyro measures the turn, slips included */
+    /* The simulated stance leg reads 5 % short of the true stride (its soft
+     * joints and a 2.6 % forward slip of the sole: seeds 501-503). */
+    p->odometry_gain[0] = 1.054f;
+    p->odometry_gain[1] = p->odometry_gain[2] = 1.0f;
+    /* Measurement only: the legs and the gyro see slips the walk's model does not. */
+    p->odometry_model[0] = p->odometry_model[1] = p->odometry_model[2] = 0.0f;
     p->odometry_fsr_min = 5.0f;
     p->odometry_gyro_yaw = 1.0f;
     p->fall.fall_angle = 0.8f;

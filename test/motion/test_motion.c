@@ -233,6 +233,7 @@ static void test_tipping_about_the_toe_keeps_the_toe_still(void **state)
     (void)state;
     struct rig r;
     rig_init(&r);
+    params.odometry_gain[0] = 1.0f; /* the measurement itself */
     r.s.fsr[CB_FOOT_LEFT][CB_FSR_FRONT_LEFT] = 20.0f;
     run(&r, 10);
     struct cb_transform3 sole = cb_kin_foot_pose(&params.legs, r.s.joint_angle, CB_FOOT_LEFT);

@@ -65,7 +65,7 @@ static void test_model_matches_body(void **state)
     /* Standing still: gravity on the accelerometer's z, no rotation. */
     assert_near(s->accel[2], 9.81, 1.0); /* the solver leaves some jitter in a standing torso */
     assert_near(s->gyro[0], 0.0, 0.3); /* solver jitter, see accel */
-    assert_near(s->gyro[2], 0.0, 1e-9); /* V3: 2-axis gyro */
+    assert_near(s->gyro[2], 0.0, 0.3); /* nao_body.ini gyro_axes 3 (the V6 gyro): no yaw, solver jitter */
     sim_world_destroy(&world);
 }
 
