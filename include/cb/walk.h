@@ -49,9 +49,11 @@ struct cb_cpg_features {
     float leg_r, leg_p, leg_y;  /* 5.19-5.21 */
     float foot_r, foot_p;       /* 5.22-5.23 */
     float gamma;                /* 5.24 plus the stance extension, clamped to [-1, 0] */
+    float ls;                   /* the leg's sign (-1 left, +1 right; 0 counts as right) */
 };
 
-/* The joints of one leg from its features (rules 1-4, 5.25, 5.26), in NimbRo's convention. */
+/* The joints of one leg from its features (rules 1-4, 5.25, 5.26; rule 3 read
+ * for the Nao's joint order, see cpg_walk.c), in NimbRo's convention. */
 struct cb_cpg_leg_joints {
     float hip_y, hip_r, hip_p, knee, ankle_r, ankle_p; /* rad */
 };

@@ -14,6 +14,11 @@
  *    leg-mirrored roll convention; in ours (one roll sign for both legs, the
  *    one 5.1's shift needs) they become ls (ls v0 + |v0|) = v0 + ls |v0|.
  *    As written the walk goes 0.07 m/s left but falls going right;
+ *  - rules 3 and 4 (5.25, 5.26) turn by each leg's physical yaw (-hip_y for
+ *    the left leg), and rule 3 is read for the Nao's chain, whose HipRoll and
+ *    HipPitch follow HipYawPitch: (hip_r, hip_p) = R(-yaw) (leg_r, leg_p) + (0, k)
+ *    (see cb_cpg_leg_joints; as printed, the walk turned right at 44 deg/s
+ *    against 78 left);
  *  - v0, v1, v2 are NimbRo's amplitudes in rad: command (-1..1) times v_max;
  *  - 5.6 gets an amplitude a_foot_short (the report prints none);
  *  - the stance extension gamma0 is added to 5.24 (otherwise the knees would
@@ -99,6 +104,7 @@ void cb_cpg_features(const struct cb_cpg_params *p, float phi_trunk, float ls, c
     f->foot_r = foot_swing_r + p->foot_shift * f->shift + foot_bal_r;
     f->foot_p = foot_swing_p + f->foot_short + foot_bal_p;
     f->gamma = clampf(p->gamma0 + f->gamma_short + f->gamma_load, -1.0f, 0.0f);
+    f->ls = ls;
 }
 
 void cb_cpg_leg_joints(const struct cb_cpg_params *p, const struct cb_cpg_features *f, struct cb_cpg_leg_joints *j)
@@ -108,11 +114,21 @@ void cb_cpg_leg_joints(const struct cb_cpg_params *p, const struct cb_cpg_featur
     j->knee = -2.0f * acosf(clampf(n, -1.0f, 1.0f));
     /* Rule 2: hip yaw from the turn. */
     j->hip_y = f->leg_y;
-    float c = cosf(j->hip_y), s = sinf(j->hip_y);
+    /* Rules 3 and 4 with the leg's physical yaw: 5.13's hip yaws carry ls
+     * (the left one is mirrored, see cb_cpg_to_joints) but our rolls do not,
+     * so the left leg's yaw is -hip_y. */
+    float yaw = f->ls < 0.0f ? -j->hip_y : j->hip_y;
+    float c = cosf(yaw), s = sinf(yaw);
     float k = -0.5f * j->knee;
-    /* Rule 3, 5.25: (hip_r, hip_p) = (leg_r, leg_p) + R(hip_y) (0, k). */
-    j->hip_r = f->leg_r - s * k;
-    j->hip_p = f->leg_p + c * k;
+    /* Rule 3, read for the Nao's chain: 5.25 adds the knee's half bend, turned
+     * by the yaw, to leg angles in the torso frame (NimbRo's hip roll and
+     * pitch). The Nao's HipRoll and HipPitch come after HipYawPitch, in the
+     * yawed frame: there the knee's bend is pure pitch and the leg angles are
+     * turned back by the yaw, (hip_r, hip_p) = R(-yaw) (leg_r, leg_p) + (0, k),
+     * equal to 5.25 at yaw 0. As 5.25 (and with hip_y for both legs) the
+     * walk turned left at 78 deg/s and right at 44, seed 103. */
+    j->hip_r = c * f->leg_r + s * f->leg_p;
+    j->hip_p = -s * f->leg_r + c * f->leg_p + k;
     /* Rule 4, 5.26: (ankle_r, ankle_p) = (0, k) + R(hip_y)^-1 (foot - leg). */
     float dr = f->foot_r - f->leg_r, dp = f->foot_p - f->leg_p;
     j->ankle_r = c * dr + s * dp;

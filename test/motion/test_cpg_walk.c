@@ -154,7 +154,9 @@ static void test_swing_is_continuous_over_the_cycle(void **state)
 }
 
 /* Rules 1-4 with gamma = -1 (n = 0.875): knee = -2 acos(0.875) = -1.0107210;
- * with hip yaw 0.3 the half knee (0.5053605) is rotated into roll and pitch. */
+ * the right leg (ls 0 counts as right) with hip yaw 0.3: the leg angles are
+ * turned into the yawed frame of the hip roll and pitch joints, the half knee
+ * (0.5053605) added to the pitch (rule 3 for the Nao's chain). */
 static void test_leg_joints_follow_rules_one_to_four(void **state)
 {
     (void)state;
@@ -172,10 +174,35 @@ static void test_leg_joints_follow_rules_one_to_four(void **state)
     double k = acos(0.875); /* -0.5 * knee */
     assert_near(j.knee, -2 * k, 1e-5);
     assert_near(j.hip_y, 0.3, 1e-7);
-    assert_near(j.hip_r, 0.1 - sin(0.3) * k, 1e-5);                      /* 5.25 */
-    assert_near(j.hip_p, 0.2 + cos(0.3) * k, 1e-5);
+    assert_near(j.hip_r, cos(0.3) * 0.1 + sin(0.3) * 0.2, 1e-5);         /* rule 3 */
+    assert_near(j.hip_p, -sin(0.3) * 0.1 + cos(0.3) * 0.2 + k, 1e-5);
     assert_near(j.ankle_r, cos(0.3) * -0.05 + sin(0.3) * -0.1, 1e-5);     /* 5.26 */
     assert_near(j.ankle_p, k - sin(0.3) * -0.05 + cos(0.3) * -0.1, 1e-5);
+}
+
+/* The left leg's hip yaw is mirrored (5.13's ls): rules 3 and 4 turn its
+ * angles by -hip_y, so the same features give the mirrored roll terms. */
+static void test_left_leg_turns_by_its_mirrored_yaw(void **state)
+{
+    (void)state;
+    struct cb_cpg_params p = params();
+    struct cb_cpg_features f;
+    struct cb_cpg_leg_joints j;
+    memset(&f, 0, sizeof f);
+    f.ls = -1.0f;
+    f.gamma = -1.0f;
+    f.leg_r = 0.1f;
+    f.leg_p = 0.2f;
+    f.leg_y = 0.3f;
+    f.foot_r = 0.05f;
+    f.foot_p = 0.1f;
+    cb_cpg_leg_joints(&p, &f, &j);
+    double k = acos(0.875);
+    assert_near(j.hip_y, 0.3, 1e-7);
+    assert_near(j.hip_r, cos(0.3) * 0.1 - sin(0.3) * 0.2, 1e-5);
+    assert_near(j.hip_p, sin(0.3) * 0.1 + cos(0.3) * 0.2 + k, 1e-5);
+    assert_near(j.ankle_r, cos(0.3) * -0.05 - sin(0.3) * -0.1, 1e-5);
+    assert_near(j.ankle_p, k + sin(0.3) * -0.05 + cos(0.3) * -0.1, 1e-5);
 }
 
 /* At rest (amplitude 0) both legs stand on the stance extension: n = 1 + 0.125 * -0.4,
@@ -310,6 +337,7 @@ int main(void)
         cmocka_unit_test(test_swing_is_continuous_over_the_cycle),
         cmocka_unit_test(test_leg_joints_follow_rules_one_to_four),
         cmocka_unit_test(test_rest_pose_is_the_stance_extension),
+        cmocka_unit_test(test_left_leg_turns_by_its_mirrored_yaw),
         cmocka_unit_test(test_hip_yaw_pitch_is_the_least_squares_of_both_yaws),
         cmocka_unit_test(test_legs_alternate_half_a_period_apart),
         cmocka_unit_test(test_stop_ramps_down_to_a_safe_point),
