@@ -21,6 +21,7 @@ struct cb_cpg_params {
     float v_max[3];        /* rad, amplitudes that command 1 means: v0 lateral, v1 forward, v2 turn */
     float accel;           /* 1/s, most change of each command per second */
     float cmd_limit;       /* most |vx| + |vy| + |vturn| (commands 0..1); larger sums are scaled down */
+    float back_scale;      /* 0..1, factor on the v1 amplitude when walking backwards */
     float ramp_time;       /* s, gait amplitude 0 -> 1 on start and back on stop */
     float a_shift;         /* rad, lateral shift (5.1) */
     float foot_shift;      /* factor of the shift at the foot (5.3: -0.5) */

@@ -182,6 +182,8 @@ static void cpg_step(void *state, const void *params, const struct cb_engine_inp
     int at_rest = 1;
     for (int i = 0; i < 3; i++) {
         float target = in->stop ? 0.0f : cmd[i] * scale * p->v_max[i];
+        if (i == 1 && target < 0.0f)
+            target *= p->back_scale; /* backwards the gait falls at the forward amplitudes */
         w->v[i] = cb_motion_approach(w->v[i], target, p->accel * p->v_max[i] * in->dt);
         if (w->v[i] != 0.0f)
             at_rest = 0;

@@ -16,6 +16,7 @@ static const struct cb_param_desc walk_params[] = {
     CA("cpg", "v_max", v_max, 3, 0.0, 1.0),
     C("cpg", "accel", accel, 0.1, 100.0),
     C("cpg", "cmd_limit", cmd_limit, 0.1, 3.0),
+    C("cpg", "back_scale", back_scale, 0.0, 1.0),
     C("cpg", "ramp_time", ramp_time, 0.0, 5.0),
     C("cpg", "a_shift", a_shift, -0.5, 0.5),
     C("cpg", "foot_shift", foot_shift, -2.0, 2.0),
@@ -88,6 +89,7 @@ void cb_walk_default_params(struct cb_walk_params *w)
     p->v_max[2] = 0.22f;
     p->accel = 3.538f;
     p->cmd_limit = 1.0f;
+    p->back_scale = 0.3f;
     p->ramp_time = 0.5f;
     p->a_shift = -0.06384f;
     p->foot_shift = -0.5f;
