@@ -2,8 +2,10 @@
  * target pose (same frame) to a walk command (struct cb_walk_request, -1..1).
  * Far away it turns towards the target and walks forward; near it walks
  * omnidirectionally (forward and sideways in the robot frame) while turning
- * to the target heading, the translation cut so the three commands' sizes add
- * up to at most max_sum; it reports arrival inside the tolerances.
+ * to the target heading, the turn limited to what the translation leaves of
+ * max_sum (but at least near_turn), the translation then cut so the three
+ * commands' sizes add up to at most max_sum; it reports arrival inside the
+ * tolerances.
  * No state: call it every cycle. */
 #ifndef CB_WALK_TO_H
 #define CB_WALK_TO_H
@@ -20,6 +22,7 @@ struct cb_walk_to_params {
     float tol_angle;    /* rad: ... and this heading error */
     float min_cmd;      /* smallest nonzero translation command (the walk's dead band) */
     float max_sum;      /* most |vx| + |vy| + |vturn|: full translation and full turn at once topple the walk */
+    float near_turn;    /* near: the turn's command may always take this much of max_sum */
 };
 
 void cb_walk_to_default_params(struct cb_walk_to_params *p);

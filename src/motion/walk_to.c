@@ -27,6 +27,7 @@ void cb_walk_to_default_params(struct cb_walk_to_params *p)
     p->tol_angle = 0.2f;
     p->min_cmd = 0.15f;
     p->max_sum = 1.0f;
+    p->near_turn = 0.3f;
 }
 
 /* Scales (vx, vy) down so |vx| + |vy| + |vturn| <= max_sum (the turn first). */
@@ -76,7 +77,12 @@ int cb_walk_to(const struct cb_walk_to_params *p, struct cb_pose2d pose, struct 
         vx = vy = 0.0f;
     req->vx = vx;
     req->vy = vy;
-    req->vturn = clampf(p->k_turn * heading_err, -1.0f, 1.0f);
+    /* The translation first: a turn that took the whole budget would stand
+     * still turning at the edge of the near zone and drift out of it, and the
+     * far mode would turn back to face the target, forever. */
+    float room = p->max_sum - fabsf(vx) - fabsf(vy);
+    float turn_cap = room > p->near_turn ? room : p->near_turn;
+    req->vturn = clampf(p->k_turn * heading_err, -turn_cap, turn_cap);
     limit_sum(p, req);
     return 0;
 }

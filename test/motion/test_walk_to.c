@@ -55,18 +55,32 @@ static void test_arrival_inside_the_tolerances(void **state)
     assert_near(r.vturn, -0.75f, 1e-5);
 }
 
-/* Near, 0.2 m ahead and the heading 0.4 rad off: turn 1.5 * 0.4 = 0.6,
- * forward 4 * 0.2 = 0.8 cut to the 1 - 0.6 = 0.4 left under max_sum 1. */
-static void test_near_translation_yields_to_the_turn(void **state)
+/* Near, 0.2 m ahead and the heading 0.4 rad off: forward 4 * 0.2 = 0.8
+ * leaves 0.2 of max_sum 1, less than near_turn 0.3, so the turn (1.5 * 0.4 =
+ * 0.6) is cut to 0.3 and the forward command to the 0.7 left. */
+static void test_near_turn_yields_to_the_translation(void **state)
 {
     (void)state;
     struct cb_walk_to_params p;
     struct cb_walk_request r;
     cb_walk_to_default_params(&p);
     assert_int_equal(cb_walk_to(&p, cb_pose2d_make(0, 0, 0), cb_pose2d_make(0.2f, 0, 0.4f), &r), 0);
-    assert_near(r.vturn, 0.6f, 1e-5);
-    assert_near(r.vx, 0.4f, 1e-5);
+    assert_near(r.vturn, 0.3f, 1e-5);
+    assert_near(r.vx, 0.7f, 1e-5);
     assert_near(r.vy, 0.0f, 1e-6);
+}
+
+/* Near, 0.075 m ahead (forward 0.3) with the heading 0.4 rad off: the turn
+ * fits in the 0.7 left and keeps its 0.6. */
+static void test_near_target_turns_fully_once_close(void **state)
+{
+    (void)state;
+    struct cb_walk_to_params p;
+    struct cb_walk_request r;
+    cb_walk_to_default_params(&p);
+    assert_int_equal(cb_walk_to(&p, cb_pose2d_make(0, 0, 0), cb_pose2d_make(0.075f, 0, 0.4f), &r), 0);
+    assert_near(r.vturn, 0.6f, 1e-5);
+    assert_near(r.vx, 0.3f, 1e-5);
 }
 
 int main(void)
@@ -76,7 +90,8 @@ int main(void)
         cmocka_unit_test(test_far_target_behind_turns_on_the_spot),
         cmocka_unit_test(test_near_target_walks_sideways_in_the_robot_frame),
         cmocka_unit_test(test_arrival_inside_the_tolerances),
-        cmocka_unit_test(test_near_translation_yields_to_the_turn),
+        cmocka_unit_test(test_near_turn_yields_to_the_translation),
+        cmocka_unit_test(test_near_target_turns_fully_once_close),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
