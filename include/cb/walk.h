@@ -91,6 +91,7 @@ struct cb_sine_params {
     float a_roll;          /* rad, A_roll at left = 1 */
     float a_yaw;           /* rad, A_yaw (HipYawPitch) at turn = 1 */
     float a_lift;          /* rad, knee shortening of the swinging leg */
+    float a_swing;         /* rad, hip pitch swing of the step at forward = 1 (the ankle keeps the sole level) */
     float rest_hip, rest_knee, rest_ankle; /* rad, the pitch chain's rest angles */
     float accel;           /* 1/s, most change of each command per second */
     float stiffness;       /* 0..1 */

@@ -11,7 +11,12 @@
  * swinging leg (the half period where its pitch signal is negative, i.e. the
  * leg moves forward) so the foot clears the ground whatever the direction,
  * and an amplitude ramp (level) for a smooth start and stop; backwards is a
- * negative forward command (the report's reversed period). */
+ * negative forward command (the report's reversed period). The report's
+ * pitch chain (hip, knee, ankle as A, -2A, A) lengthens and shortens the leg
+ * and does not step, so a swing is added: the hip pitches the foot forward by
+ * a_swing cos(period) (times forward) while lifted and back while standing,
+ * the ankle keeping the sole level. A_hip_roll is negative in Aldebaran's
+ * roll sign (the sway has to put the torso over the standing leg). */
 #include "cb/walk.h"
 
 #include <math.h>
@@ -71,11 +76,14 @@ static void sine_step(void *state, const void *params, const struct cb_engine_in
         float lift = p->a_lift * (s < 0.0f ? -s : 0.0f) * gate;
         float pitch = s < 0.0f ? pitch0 * gate : pitch0;
         float roll = p->a_roll * w->v[1] * s;
+        /* The step: the foot swings forward while lifted (s < 0) and back
+         * under the body while it stands, the sole kept level. */
+        float swing = p->a_swing * w->v[0] * cosf(w->period + (f == CB_FOOT_RIGHT ? CB_PI : 0.0f)) * w->level;
         out->position[base + CB_LEG_HIP_ROLL] = p->a_hip_roll * sway + roll;
         out->position[base + CB_LEG_ANKLE_ROLL] = -p->a_ankle_roll * sway - roll;
-        out->position[base + CB_LEG_HIP_PITCH] = p->rest_hip + pitch - lift;
+        out->position[base + CB_LEG_HIP_PITCH] = p->rest_hip + pitch - lift - swing;
         out->position[base + CB_LEG_KNEE] = p->rest_knee - 2.0f * pitch + 2.0f * lift;
-        out->position[base + CB_LEG_ANKLE_PITCH] = p->rest_ankle + pitch - lift;
+        out->position[base + CB_LEG_ANKLE_PITCH] = p->rest_ankle + pitch - lift + swing;
     }
     float hyp = p->a_yaw * w->v[2] * sinf(w->period) * w->level;
     out->position[CB_L_HIP_YAW_PITCH] = hyp;

@@ -49,6 +49,7 @@ static const struct cb_param_desc walk_params[] = {
     S("a_roll", a_roll, 0.0, 0.5),
     S("a_yaw", a_yaw, 0.0, 0.8),
     S("a_lift", a_lift, 0.0, 0.5),
+    S("a_swing", a_swing, -0.5, 0.5),
     S("rest_hip", rest_hip, -1.5, 0.5),
     S("rest_knee", rest_knee, 0.0, 2.1),
     S("rest_ankle", rest_ankle, -1.2, 0.9),
@@ -126,15 +127,16 @@ void cb_walk_default_params(struct cb_walk_params *w)
     p->step_rate[2] = 1.05f;
 
     s->frequency = 1.5f;
-    s->a_hip_roll = 0.08f;
-    s->a_ankle_roll = 0.08f;
+    s->a_hip_roll = -0.08f;
+    s->a_ankle_roll = -0.08f;
     s->a_pitch = 0.15f;
     s->a_roll = 0.08f;
     s->a_yaw = 0.25f;
     s->a_lift = 0.15f;
+    s->a_swing = 0.08f;
     s->rest_hip = -0.40f;
     s->rest_knee = 0.80f;
-    s->rest_ankle = -0.40f;
+    s->rest_ankle = -0.45f;
     s->accel = 2.0f;
     s->stiffness = 0.9f;
 

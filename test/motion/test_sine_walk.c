@@ -37,6 +37,34 @@ static void test_quarter_period_matches_the_equations(void **state)
     assert_near(out.position[CB_R_KNEE_PITCH], p->rest_knee + 2 * p->a_pitch + 2 * p->a_lift, 1e-5);
 }
 
+/* Half a period (sin 0, cos -1 on the left; cos 1 on the right) at forward 1:
+ * the step's swing alone, the left foot a_swing behind (hip rest + a_swing),
+ * the right a_swing ahead, both soles level (the ankle takes it back). */
+static void test_half_period_swings_the_feet_apart(void **state)
+{
+    (void)state;
+    struct cb_walk_params wp;
+    struct cb_sine_walk w;
+    struct cb_sensors s;
+    struct cb_engine_output out;
+    struct cb_walk_request req = {1.0f, 0, 0};
+    float q[CB_JOINT_COUNT] = {0};
+    memset(&s, 0, sizeof s);
+    cb_walk_default_params(&wp);
+    const struct cb_sine_params *p = &wp.sine;
+    cb_sine_engine.init(&w, p, q);
+    w.level = 1.0f;
+    w.v[0] = 1.0f;
+    w.period = CB_PI - 2 * CB_PI * p->frequency * 0.01f;
+    struct cb_engine_input in = {&req, 0, &s, 0.01f};
+    cb_sine_engine.step(&w, p, &in, &out);
+    assert_near(out.position[CB_L_HIP_PITCH], p->rest_hip + p->a_swing, 1e-5);
+    assert_near(out.position[CB_L_ANKLE_PITCH], p->rest_ankle - p->a_swing, 1e-5);
+    assert_near(out.position[CB_L_KNEE_PITCH], p->rest_knee, 1e-5);
+    assert_near(out.position[CB_R_HIP_PITCH], p->rest_hip - p->a_swing, 1e-5);
+    assert_near(out.position[CB_R_ANKLE_PITCH], p->rest_ankle + p->a_swing, 1e-5);
+}
+
 /* The same quarter period with the weight still on the right (swing) foot:
  * its FSR gate holds the right leg down (no lift, no shortening); with
  * three quarters on the left (share 0.75, gate (0.75 - 0.5) / 0.4) the lift
@@ -105,6 +133,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_quarter_period_matches_the_equations),
+        cmocka_unit_test(test_half_period_swings_the_feet_apart),
         cmocka_unit_test(test_swing_leg_lifts_only_as_the_fsrs_show_the_weight_moved),
         cmocka_unit_test(test_stop_ends_at_rest),
     };
