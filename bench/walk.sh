@@ -7,6 +7,12 @@ SIM="$O/bin/cerberus-sim --quiet"
 echo "== walk forward, 120 s (cpg, sine, static; cpg with the report's own constants)"
 for e in cpg sine static; do $SIM --scenario walk --engine $e --seed 101; done
 $SIM --scenario walk --engine cpg --walk-config config/walk_report.ini --seed 101
+echo "== odometry without the yaw gyro (motion.ini gyro_yaw 0: the legs' kinematics turn the heading), forward 120 s"
+nogyro=$(mktemp -d)
+cp -r config/. "$nogyro"
+sed -i 's/^gyro_yaw = 1 /gyro_yaw = 0 /' "$nogyro/motion.ini"
+$SIM --config "$nogyro" --scenario walk --engine cpg --seed 101
+rm -rf "$nogyro"
 echo "== walk sideways (left, right) and turning (left, right), 60 s"
 $SIM --scenario walk --vx 0 --vy 1 --duration 60 --seed 102
 $SIM --scenario walk --vx 0 --vy -1 --duration 60 --seed 102
