@@ -56,6 +56,101 @@ static int post_column(const struct cb_camera *cam, struct cb_vec3 foot, struct 
     return 0;
 }
 
+/* What a fair detector could see of a true post: its axis projected at 48
+ * heights, each stretch of rows clipped to the image and its width clipped
+ * to the image's columns. Fills the unoccluded in-image area (px), the
+ * in-image rows, and the smallest fraction of the post's width inside the
+ * image. Returns -1 when the post is not in front of the camera. */
+struct post_view {
+    float area, rows, width_frac, half, half_max; /* px^2, px, 0..1, px at the foot, px widest */
+};
+
+static int post_view(const struct cb_camera *cam, struct cb_vec3 foot, struct cb_vec3 top, struct post_view *pv)
+{
+    enum { N = 48 };
+    float W = (float)cam->width, H = (float)cam->height, pu = 0.0f, pvv = 0.0f, ph = 0.0f;
+    memset(pv, 0, sizeof *pv);
+    pv->width_frac = 1.0f;
+    for (int i = 0; i <= N; i++) {
+        struct cb_vec3 p = cb_vec3_add(foot, cb_vec3_scale(cb_vec3_sub(top, foot), (float)i / (float)N));
+        float u, v;
+        if (cb_camera_project_point(cam, p, &u, &v) != 0)
+            return -1;
+        struct cb_vec3 d = cb_vec3_sub(p, cam->camera_to_robot.trans);
+        float half = cam->focal_px * cb_field_2008.post_radius / fmaxf(cb_vec3_norm(d), 0.05f);
+        if (i == 0)
+            pv->half = half;
+        pv->half_max = fmaxf(pv->half_max, half);
+        if (i > 0) {
+            float va = fminf(pvv, v), vb = fmaxf(pvv, v);
+            float rows = fminf(vb, H) - fmaxf(va, 0.0f);
+            float hm = 0.5f * (half + ph), um = 0.5f * (u + pu);
+            float w = fminf(um + hm, W) - fmaxf(um - hm, 0.0f);
+            if (rows > 0.0f && w > 0.0f) {
+                pv->area += rows * w;
+                pv->rows += rows;
+                pv->width_frac = fminf(pv->width_frac, w / (2.0f * hm));
+            }
+        }
+        pu = u, pvv = v, ph = half;
+    }
+    return 0;
+}
+
+/* The truth rule for a post "in view" (what recall counts): at least
+ * POST_MIN_PIXELS unoccluded pixels; at least half of its unoccluded
+ * in-image area really visible (not hidden behind a robot or the other
+ * post); at least 2/3 of its width inside the image (not a sliver at the
+ * side); at least 3 widths of rows inside the image (not a stub at the top
+ * or bottom edge); and not touching the other post of its goal in the
+ * image when that one is nearer (the two then make one blob of the goal
+ * colour). */
+static int post_fair(const struct cb_camera *cam, struct cb_pose2d pose, const struct render_object *t,
+                     const struct render_object *other)
+{
+    struct post_view pv, po;
+    if (!t || t->pixels < POST_MIN_PIXELS || post_view(cam, to_robot(pose, t->pos), to_robot(pose, t->pos2), &pv) != 0)
+        return 0;
+    if ((float)t->pixels < 0.5f * pv.area || pv.width_frac < 0.67f || pv.rows < 6.0f * pv.half)
+        return 0;
+    if (other && other->pixels > 0 && other->dist < t->dist &&
+        post_view(cam, to_robot(pose, other->pos), to_robot(pose, other->pos2), &po) == 0) {
+        for (float z = 0.0f; z <= 1.0f; z += 0.25f) {
+            float v = 0.0f, ua, ha, ub, hb;
+            struct cb_vec3 p = to_robot(pose, cb_vec3_add(t->pos, cb_vec3_scale(cb_vec3_sub(t->pos2, t->pos), z)));
+            float pu;
+            if (cb_camera_project_point(cam, p, &pu, &v) != 0)
+                continue;
+            if (post_column(cam, to_robot(pose, t->pos), to_robot(pose, t->pos2), v, &ua, &ha) != 0 ||
+                post_column(cam, to_robot(pose, other->pos), to_robot(pose, other->pos2), v, &ub, &hb) != 0)
+                continue;
+            if (v >= 0.0f && v < (float)cam->height && fabsf(ua - ub) < ha + po.half_max + 2.0f)
+                return 0;
+        }
+    }
+    return 1;
+}
+
+/* 1 when the penalty area's T on the goal line beside true post t (0.3 m
+ * outside it) is in the image unoccluded, with 0.3 m of its stem into the
+ * field in the image too: the cue that tells a post's side from the lines. */
+static int penalty_t_in_view(const struct render_frame *fr, struct cb_pose2d pose, const struct cb_camera *cam,
+                             const struct render_object *t)
+{
+    float hw = 0.5f * cb_field_2008.penalty_width;
+    for (int i = 0; i < fr->n_objects; i++) {
+        const struct render_object *c = &fr->objects[i];
+        if (c->type != RENDER_OBJ_CORNER_T || !c->visible || fabsf(c->pos.x - t->pos.x) > 0.01f ||
+            fabsf(c->pos.y - (t->pos.y > 0.0f ? hw : -hw)) > 0.01f)
+            continue;
+        float u, v, sx = c->pos.x > 0.0f ? -1.0f : 1.0f;
+        struct cb_vec3 s = cb_vec3_make(c->pos.x + 0.3f * sx, c->pos.y, 0.0f);
+        return cb_camera_project_point(cam, to_robot(pose, s), &u, &v) == 0 && u >= 0.0f && v >= 0.0f &&
+               u < (float)cam->width && v < (float)cam->height;
+    }
+    return 0;
+}
+
 static void posts(struct eval_landmarks *a, const struct render_frame *fr, struct cb_pose2d pose,
                   const struct cb_camera *cam, const struct cb_percepts *pc)
 {
@@ -102,7 +197,7 @@ static void posts(struct eval_landmarks *a, const struct render_frame *fr, struc
     }
     for (int id = 0; id < CB_POST_ID_NUM; id++) {
         const struct render_object *t = truth[id], *o = truth[id ^ 1];
-        if (!t || t->pixels < POST_MIN_PIXELS)
+        if (!post_fair(cam, pose, t, o))
             continue;
         struct cb_vec3 r = to_robot(pose, t->pos);
         if (sqrtf(r.x * r.x + r.y * r.y) > POST_RANGE)
@@ -112,14 +207,16 @@ static void posts(struct eval_landmarks *a, const struct render_frame *fr, struc
         k->found += found[id];
         float ut, vt;
         int top_in = cb_camera_project_point(cam, to_robot(pose, t->pos2), &ut, &vt) == 0 && ut >= 0.0f &&
-                     vt >= 0.0f && ut < (float)cam->width && vt < (float)cam->height;
-        if (top_in || (o && o->pixels >= POST_MIN_PIXELS)) {
+                     vt >= 2.0f && ut < (float)cam->width && vt < (float)cam->height;
+        int pen = penalty_t_in_view(fr, pose, cam, t);
+        if (top_in || post_fair(cam, pose, o, t) || pen) {
             k->decidable++;
             if (getenv("EVAL_DEBUG") && !found[id])
-                fprintf(stderr, "debug: frame %u post %d missed: pixels=%d dist=%.2f u=%.1f v=%.1f top_in=%d\n",
-                        pc->frame, id, t->pixels, sqrtf(r.x * r.x + r.y * r.y), t->u, t->v, top_in);
+                fprintf(stderr, "debug: frame %u post %d missed: pixels=%d dist=%.2f u=%.1f v=%.1f top_in=%d pen=%d\n",
+                        pc->frame, id, t->pixels, sqrtf(r.x * r.x + r.y * r.y), t->u, t->v, top_in, pen);
             k->decidable_found += found[id];
-        }
+        } else if (getenv("EVAL_DEBUG") && found[id])
+            fprintf(stderr, "debug: frame %u post %d found though undecidable\n", pc->frame, id);
     }
 }
 
