@@ -117,6 +117,8 @@ struct cb_goal_bar {
 struct cb_goal_result {
     struct cb_goal_bar bars[2][CB_GOAL_CANDIDATES];
     int n_bars[2];
+    int reported[2][CB_GOAL_CANDIDATES]; /* 1: the candidate became a post percept */
+    int side_reported[2][2];             /* [colour][left]: that post was reported */
 };
 
 /* Writes the default goal parameters into p. */
@@ -140,6 +142,23 @@ float cb_goal_side_confidence(const struct cb_goal_bar *bars, int n, int k, int 
 int cb_goal_detect(const struct cb_goal_params *p, const struct cb_distance_params *dm, const struct cb_scan *scan,
                    const struct cb_camera *cam, const struct cb_image *image, const struct cb_colortable *t,
                    struct cb_goal_result *res, struct cb_post_percept *out, int max);
+
+/* Side of a post from the field lines when the image has no crossbar or
+ * other post to tell it: the penalty area's side line meets the goal line
+ * 0.3 m outside each post, so a T corner percept, or a line segment that
+ * starts 0.15..0.5 m beside the post's foot `foot` (robot frame, m) and runs
+ * from there into the field (square to a seen goal line through the foot),
+ * lies on the post's outer side: left of it (facing the goal) for the left
+ * post. Returns 1 left, 0 right, -1 when the percepts pc hold no such cue or
+ * the cues disagree. */
+int cb_goal_side_from_lines(struct cb_vec2 foot, const struct cb_percepts *pc);
+
+/* After line perception: the candidates in res that look like posts
+ * (fill * clear above min_confidence) with the foot in the image but no
+ * side from the goal-bar perceptors get it from cb_goal_side_from_lines
+ * and are appended to pc->posts (one per identity). Returns how many. */
+int cb_goal_detect_line_sides(const struct cb_goal_params *p, const struct cb_distance_params *dm,
+                              const struct cb_camera *cam, struct cb_goal_result *res, struct cb_percepts *pc);
 
 /* Distance (m, from the camera's ground point to the post's axis) and
  * robot-frame ground position of the post of bar b, combining the ground

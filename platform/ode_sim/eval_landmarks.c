@@ -151,6 +151,17 @@ static int penalty_t_in_view(const struct render_frame *fr, struct cb_pose2d pos
     return 0;
 }
 
+/* 1 when the viewer stands behind goal `goal`'s line (0 blue at -x, 1
+ * yellow at +x; the carpet reaches 0.2 m past it): the image then shows
+ * that goal from behind, mirrored, and "left as seen facing the goal from
+ * the field" is no property of the image. Its posts count neither as truth
+ * nor as percepts (post_behind counts the percepts left out). */
+static int behind_goal_line(struct cb_pose2d pose, int goal)
+{
+    float gx = 0.5f * cb_field_2008.length;
+    return goal ? pose.x > gx : pose.x < -gx;
+}
+
 static void posts(struct eval_landmarks *a, const struct render_frame *fr, struct cb_pose2d pose,
                   const struct cb_camera *cam, const struct cb_percepts *pc)
 {
@@ -167,6 +178,12 @@ static void posts(struct eval_landmarks *a, const struct render_frame *fr, struc
         k->percepts++;
         float uc = 0.5f * (float)(p->u0 + p->u1), vc = 0.5f * (float)(p->v0 + p->v1);
         int goal = p->id / 2, match = -1;
+        float best = 1e9f;
+        if (behind_goal_line(pose, goal)) {
+            k->percepts--;
+            a->post_behind++;
+            continue;
+        }
         for (int side = 0; side < 2; side++) {
             const struct render_object *t = truth[goal * 2 + side];
             float u, half;
@@ -174,8 +191,11 @@ static void posts(struct eval_landmarks *a, const struct render_frame *fr, struc
                 continue;
             if (post_column(cam, to_robot(pose, t->pos), to_robot(pose, t->pos2), vc, &u, &half) != 0)
                 continue;
-            if (fabsf(uc - u) <= half + 3.0f)
-                match = goal * 2 + side;
+            /* Seen along the goal line both posts share a column: the one
+             * at the percept's distance. */
+            float e = fabsf(p->dist - t->dist);
+            if (fabsf(uc - u) <= half + 3.0f && e < best)
+                match = goal * 2 + side, best = e;
         }
         if (match < 0) {
             if (getenv("EVAL_DEBUG"))
@@ -185,6 +205,9 @@ static void posts(struct eval_landmarks *a, const struct render_frame *fr, struc
         }
         a->post_matched++;
         if (match != p->id) {
+            if (getenv("EVAL_DEBUG"))
+                fprintf(stderr, "debug: frame %u post percept id=%d wrong side conf=%.2f foot=%d pose=%.2f,%.2f,%.2f\n",
+                        pc->frame, p->id, p->confidence, p->foot_visible, pose.x, pose.y, pose.theta);
             a->post_wrong_side++;
             continue;
         }
@@ -197,7 +220,7 @@ static void posts(struct eval_landmarks *a, const struct render_frame *fr, struc
     }
     for (int id = 0; id < CB_POST_ID_NUM; id++) {
         const struct render_object *t = truth[id], *o = truth[id ^ 1];
-        if (!post_fair(cam, pose, t, o))
+        if (behind_goal_line(pose, id / 2) || !post_fair(cam, pose, t, o))
             continue;
         struct cb_vec3 r = to_robot(pose, t->pos);
         if (sqrtf(r.x * r.x + r.y * r.y) > POST_RANGE)
@@ -500,8 +523,9 @@ void eval_landmarks_print(struct eval_landmarks *a)
     printf("vision: object=line percepts=%d true=%d in_view=%d precision=%.4f recall_3m=%.4f angle_deg_med=%.3f\n",
            a->line.percepts, a->line.tp, a->line.in_view, a->line.percepts ? ratio(a->line.tp, a->line.percepts) : 1.0,
            ratio(a->line.found, a->line.in_view), median(a->line_angle_err, a->line_angle_n));
-    printf("vision: object=post matched=%d identity_error=%.4f dist_rel_med=%.4f bearing_deg_med=%.3f\n",
-           a->post_matched, ratio(a->post_wrong_side, a->post_matched), median(all.dist_err, all.n_err),
+    printf("vision: object=post matched=%d behind_goal_line=%d identity_error=%.4f dist_rel_med=%.4f "
+           "bearing_deg_med=%.3f\n",
+           a->post_matched, a->post_behind, ratio(a->post_wrong_side, a->post_matched), median(all.dist_err, all.n_err),
            median(all.bear_err, all.n_err));
 }
 

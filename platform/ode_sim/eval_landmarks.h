@@ -25,6 +25,7 @@ struct eval_lm_count {
 struct eval_landmarks {
     struct eval_lm_count post[CB_POST_ID_NUM];
     int post_matched, post_wrong_side;       /* percepts on a true post of their colour; of them the other side */
+    int post_behind;                         /* percepts of a goal the viewer stands behind (not counted) */
     struct eval_lm_count circle, corner[2];  /* corner[enum cb_corner_type] */
     struct eval_lm_count line;               /* percepts: lines; tp: on a true line */
     int line_angle_n;

@@ -426,16 +426,38 @@ int cb_goal_bar_locate(const struct cb_goal_params *p, const struct cb_distance_
     return 0;
 }
 
+/* Fills percept o for bar b of goal g (0 blue, 1 yellow) on side left at
+ * ground position pos with confidence conf. */
+static void fill_percept(struct cb_post_percept *o, int g, int left, const struct cb_goal_bar *b, struct cb_vec2 pos,
+                         float conf)
+{
+    o->id = g ? (left ? CB_POST_YELLOW_LEFT : CB_POST_YELLOW_RIGHT) : (left ? CB_POST_BLUE_LEFT : CB_POST_BLUE_RIGHT);
+    o->bearing = atan2f(pos.y, pos.x);
+    o->dist = sqrtf(pos.x * pos.x + pos.y * pos.y);
+    o->confidence = conf;
+    o->foot_visible = (uint8_t)b->foot_visible;
+    float u0 = b->corners[0][0], u1 = u0, v0 = b->corners[0][1], v1 = v0;
+    for (int k = 1; k < 4; k++) {
+        u0 = fminf(u0, b->corners[k][0]);
+        u1 = fmaxf(u1, b->corners[k][0]);
+        v0 = fminf(v0, b->corners[k][1]);
+        v1 = fmaxf(v1, b->corners[k][1]);
+    }
+    o->u0 = (int16_t)lrintf(u0);
+    o->v0 = (int16_t)lrintf(v0);
+    o->u1 = (int16_t)lrintf(u1);
+    o->v1 = (int16_t)lrintf(v1);
+}
+
 int cb_goal_detect(const struct cb_goal_params *p, const struct cb_distance_params *dm, const struct cb_scan *scan,
                    const struct cb_camera *cam, const struct cb_image *image, const struct cb_colortable *t,
                    struct cb_goal_result *res, struct cb_post_percept *out, int max)
 {
     struct cb_goal_result local;
     int n_out = 0;
-    if (!res) {
-        memset(&local, 0, sizeof local);
+    if (!res)
         res = &local;
-    }
+    memset(res, 0, sizeof *res);
     for (int g = 0; g < 2; g++) {
         int cls = g ? CB_COLOR_YELLOW : CB_COLOR_BLUE;
         struct cb_goal_bar *bars = res->bars[g];
@@ -461,26 +483,96 @@ int cb_goal_detect(const struct cb_goal_params *p, const struct cb_distance_para
             if (cb_goal_bar_locate(p, dm, cam, &bars[best], &dist_cam, &pos) != 0)
                 continue;
             taken = best;
-            struct cb_post_percept *o = &out[n_out++];
-            const struct cb_goal_bar *b = &bars[best];
-            o->id = g ? (left ? CB_POST_YELLOW_LEFT : CB_POST_YELLOW_RIGHT)
-                      : (left ? CB_POST_BLUE_LEFT : CB_POST_BLUE_RIGHT);
-            o->bearing = atan2f(pos.y, pos.x);
-            o->dist = sqrtf(pos.x * pos.x + pos.y * pos.y);
-            o->confidence = best_c;
-            o->foot_visible = (uint8_t)b->foot_visible;
-            float u0 = b->corners[0][0], u1 = u0, v0 = b->corners[0][1], v1 = v0;
-            for (int k = 1; k < 4; k++) {
-                u0 = fminf(u0, b->corners[k][0]);
-                u1 = fmaxf(u1, b->corners[k][0]);
-                v0 = fminf(v0, b->corners[k][1]);
-                v1 = fmaxf(v1, b->corners[k][1]);
-            }
-            o->u0 = (int16_t)lrintf(u0);
-            o->v0 = (int16_t)lrintf(v0);
-            o->u1 = (int16_t)lrintf(u1);
-            o->v1 = (int16_t)lrintf(v1);
+            res->reported[g][best] = 1;
+            res->side_reported[g][left] = 1;
+            fill_percept(&out[n_out++], g, left, &bars[best], pos, best_c);
         }
     }
     return n_out;
+}
+
+/* Side (1 left, 0 right) of the post whose foot is at f from a penalty-area
+ * side line (T at `at` on the goal line, its stem n into the field), -1 when
+ * the geometry does not fit: the T 0.3 m beside the foot (0.18..0.45 m),
+ * the robot (origin) on the stem's side. */
+static int side_of_t(struct cb_vec2 f, struct cb_vec2 at, struct cb_vec2 n)
+{
+    float d = cb_vec2_dist(at, f);
+    if (d < 0.18f || d > 0.45f || cb_vec2_dot(n, cb_vec2_scale(at, -1.0f)) <= 0.0f)
+        return -1;
+    struct cb_vec2 l = cb_vec2_make(n.y, -n.x); /* left, facing the goal (-n) */
+    return cb_vec2_dot(cb_vec2_sub(at, f), l) > 0.0f;
+}
+
+int cb_goal_side_from_lines(struct cb_vec2 foot, const struct cb_percepts *pc)
+{
+    int votes[2] = {0, 0};
+    for (int i = 0; i < pc->n_corners; i++) {
+        const struct cb_corner_percept *c = &pc->corners[i];
+        if (c->type != CB_CORNER_T)
+            continue;
+        int s = side_of_t(foot, c->pos, cb_vec2_make(cosf(c->orientation), sinf(c->orientation)));
+        if (s >= 0)
+            votes[s]++;
+    }
+    for (int i = 0; i < pc->n_lines; i++) {
+        struct cb_vec2 a = pc->lines[i].p0, b = pc->lines[i].p1, ab = cb_vec2_sub(b, a);
+        float len = cb_vec2_norm(ab);
+        if (len < 0.15f)
+            continue;
+        struct cb_vec2 d = cb_vec2_scale(ab, 1.0f / len);
+        float sf = cb_vec2_dot(cb_vec2_sub(foot, a), d);
+        struct cb_vec2 at = cb_vec2_add(a, cb_vec2_scale(d, sf)); /* the foot's projection: where the T would be */
+        float s0 = -sf, s1 = len - sf; /* the ends along d from there */
+        float near = fabsf(s0) < fabsf(s1) ? s0 : s1, far = fabsf(s0) < fabsf(s1) ? s1 : s0;
+        /* A penalty side line ends at the goal line (0.6 m long): it must
+         * not straddle the T, and start near it. */
+        if (s0 * s1 < 0.0f && fminf(fabsf(s0), fabsf(s1)) > 0.12f)
+            continue;
+        if (fabsf(near) > 0.25f || fabsf(far) > 0.9f)
+            continue;
+        int s = side_of_t(foot, at, cb_vec2_scale(d, far > 0.0f ? 1.0f : -1.0f));
+        if (s < 0)
+            continue;
+        /* A seen goal line through the foot must be square to it. */
+        int square = 1;
+        for (int j = 0; j < pc->n_lines; j++) {
+            struct cb_vec2 ga = pc->lines[j].p0, gd = cb_vec2_sub(pc->lines[j].p1, ga);
+            float gl = cb_vec2_norm(gd);
+            if (j == i || gl < 0.3f)
+                continue;
+            float off = fabsf(cb_vec2_cross(gd, cb_vec2_sub(foot, ga))) / gl;
+            if (off < 0.1f && fabsf(cb_vec2_dot(gd, d)) / gl > 0.35f)
+                square = 0;
+        }
+        if (square)
+            votes[s]++;
+    }
+    if (votes[0] == votes[1])
+        return -1;
+    return votes[1] > votes[0];
+}
+
+int cb_goal_detect_line_sides(const struct cb_goal_params *p, const struct cb_distance_params *dm,
+                              const struct cb_camera *cam, struct cb_goal_result *res, struct cb_percepts *pc)
+{
+    int added = 0;
+    for (int g = 0; g < 2; g++)
+        for (int k = 0; k < res->n_bars[g]; k++) {
+            const struct cb_goal_bar *b = &res->bars[g][k];
+            float c = b->fill * b->clear, dist_cam;
+            struct cb_vec2 pos;
+            if (res->reported[g][k] || !b->foot_visible || c <= p->min_confidence || pc->n_posts >= CB_MAX_POSTS)
+                continue;
+            if (cb_goal_bar_locate(p, dm, cam, b, &dist_cam, &pos) != 0)
+                continue;
+            int left = cb_goal_side_from_lines(pos, pc);
+            if (left < 0 || res->side_reported[g][left])
+                continue;
+            res->reported[g][k] = 1;
+            res->side_reported[g][left] = 1;
+            fill_percept(&pc->posts[pc->n_posts++], g, left, b, pos, c);
+            added++;
+        }
+    return added;
 }

@@ -128,6 +128,7 @@ void cb_vision_step(struct cb_vision *v, const struct cb_vision_params *p, const
     out->n_posts = cb_goal_detect(&p->goal, &p->distance, &v->scan, camera, image, &v->table, &v->goals, out->posts,
                                   CB_MAX_POSTS);
     cb_line_detect(&p->line, &v->scan, camera, image, &v->table, out);
+    cb_goal_detect_line_sides(&p->goal, &p->distance, camera, &v->goals, out);
     out->goal_target_known = cb_goal_target_detect(&p->target, &v->goals, v->opponent_goal_yellow, camera, image,
                                                    &v->table, &out->goal_target);
     out->on_goal_line = cb_goal_line_step(&v->goal_line, &p->goal_line, out, !v->opponent_goal_yellow);
