@@ -303,8 +303,49 @@ static void lines(struct eval_landmarks *a, const struct render_frame *fr, struc
     }
 }
 
+#define CORNER_ARM_M 0.2f /* m along each arm that must be in view */
+
+/* 1 when the point 0.2 m along every arm of the true corner at c (world)
+ * shows white in the truth classes within 1 px, inside the image: a fair
+ * detector needs a piece of each line near the corner, and a corner whose
+ * arm is out of the image or behind a robot has lost its shape (an L with
+ * one arm is a line's end, a T without its stem a line). */
+static int corner_arms_seen(const struct render_frame *fr, struct cb_pose2d pose, const struct cb_camera *cam,
+                            struct cb_vec3 c)
+{
+    const struct cb_field *f = &cb_field_2008;
+    struct cb_vec2 x = cb_vec2_make(c.x, c.y);
+    int arms = 0;
+    for (int i = 0; i < f->n_lines; i++) {
+        struct cb_vec2 a = cb_vec2_make(f->lines[i].a.x, f->lines[i].a.y), b = cb_vec2_make(f->lines[i].b.x, f->lines[i].b.y);
+        struct cb_vec2 d = cb_vec2_sub(b, a);
+        float len = cb_vec2_norm(d), s = cb_vec2_dot(cb_vec2_sub(x, a), d) / fmaxf(len, 1e-6f);
+        if (len < 1e-3f || fabsf(cb_vec2_cross(d, cb_vec2_sub(x, a))) / len > 0.01f || s < -0.01f || s > len + 0.01f)
+            continue;
+        for (int end = 0; end < 2; end++) {
+            float room = end ? len - s : s;
+            if (room < CORNER_ARM_M)
+                continue;
+            struct cb_vec2 q = cb_vec2_add(x, cb_vec2_scale(d, (end ? 1.0f : -1.0f) * CORNER_ARM_M / len));
+            float u, v;
+            if (cb_camera_project_point(cam, to_robot(pose, cb_vec3_make(q.x, q.y, 0.0f)), &u, &v) != 0)
+                return 0;
+            int iu = (int)lrintf(u), iv = (int)lrintf(v), white = 0;
+            if (iu < 1 || iv < 1 || iu >= fr->width - 1 || iv >= fr->height - 1)
+                return 0;
+            for (int dv = -1; dv <= 1; dv++)
+                for (int du = -1; du <= 1; du++)
+                    white |= fr->classes[(iv + dv) * fr->width + iu + du] == CB_COLOR_WHITE;
+            if (!white)
+                return 0;
+            arms++;
+        }
+    }
+    return arms >= 2;
+}
+
 static void circle_corners(struct eval_landmarks *a, const struct render_frame *fr, struct cb_pose2d pose,
-                           const struct cb_percepts *pc)
+                           const struct cb_camera *cam, const struct cb_percepts *pc)
 {
     for (int k = 0; k < fr->n_objects; k++) {
         const struct render_object *o = &fr->objects[k];
@@ -366,6 +407,8 @@ static void circle_corners(struct eval_landmarks *a, const struct render_frame *
     for (int j = 0; j < fr->n_objects; j++) {
         const struct render_object *o = &fr->objects[j];
         if ((o->type != RENDER_OBJ_CORNER_L && o->type != RENDER_OBJ_CORNER_T) || !o->visible)
+            continue;
+        if (!corner_arms_seen(fr, pose, cam, o->pos))
             continue;
         if (cb_vec2_norm(xy(to_robot(pose, o->pos))) > LM_RANGE)
             continue;
@@ -465,7 +508,7 @@ void eval_landmarks_frame(struct eval_landmarks *a, const struct render_frame *f
         return;
     posts(a, fr, pose, cam, pc);
     lines(a, fr, pose, pc);
-    circle_corners(a, fr, pose, pc);
+    circle_corners(a, fr, pose, cam, pc);
     goal_target(a, fr, pose, cam, pc);
 }
 

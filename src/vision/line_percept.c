@@ -1,6 +1,9 @@
 #include "cb/line_percept.h"
 
 #include <math.h>
+#ifdef CB_LINE_DEBUG
+#include <stdio.h>
+#endif
 #include <string.h>
 
 #include "cb/ball_percept.h"
@@ -165,25 +168,34 @@ static void link_chains(const struct cb_line_params *p, struct work *w, int reac
     /* w->n and w->pts[0..n) are written by cb_line_points before the call;
      * cppcheck's cross-function check does not see it (zeroing the 16 KB
      * work area each frame to quiet it cost 25,000 instructions). */
+    float link_d[CB_LINE_MAX_POINTS];
+    int prev[CB_LINE_MAX_POINTS];
     /* cppcheck-suppress ctuuninitvar */
     for (int i = 0; i < w->n; i++)
-        w->next[i] = -1, w->has_prev[i] = 0;
+        w->next[i] = -1, w->has_prev[i] = 0, prev[i] = -1, link_d[i] = 0.0f;
     for (int i = 0; i < w->n; i++) {
         int best = -1;
         float best_d = p->link_m;
         for (int j = i + 1; j < w->n && w->pts[j].line <= w->pts[i].line + reach; j++) {
             /* Crossings link across scanlines; points of a line seen along
-             * one scanline link down it. */
+             * one scanline link down it. A point already linked to is
+             * taken over by a shorter link (first come is not nearest: a
+             * line's point would otherwise lose its neighbour to a point
+             * of another line a few scanlines back). */
             int same = w->pts[j].line == w->pts[i].line;
-            if ((same && !(w->pts[i].across && w->pts[j].across)) || w->has_prev[j])
+            if (same && !(w->pts[i].across && w->pts[j].across))
                 continue;
             float d = cb_vec2_dist(w->pts[i].g, w->pts[j].g);
-            if (d < best_d)
+            if (d < best_d && (!w->has_prev[j] || d < link_d[j]))
                 best_d = d, best = j;
         }
         if (best >= 0) {
+            if (w->has_prev[best])
+                w->next[prev[best]] = -1;
             w->next[i] = best;
             w->has_prev[best] = 1;
+            prev[best] = i;
+            link_d[best] = best_d;
         }
     }
     int k = 0;
@@ -452,6 +464,12 @@ void cb_line_detect(const struct cb_line_params *p, const struct cb_scan *scan, 
     for (int i = 0; i < scan->n_lines; i++)
         top = scan->lines[i].level > top ? scan->lines[i].level : top;
     link_chains(p, &w, 2 << top);
+#ifdef CB_LINE_DEBUG
+    for (int ch = 0; ch < w.n_chains; ch++)
+        for (int k = w.chain_start[ch]; k < w.chain_start[ch + 1]; k++)
+            fprintf(stderr, "lpt %d %.1f %.1f %.2f %.2f %d\n", ch, w.pts[w.order[k]].u, w.pts[w.order[k]].v,
+                    w.pts[w.order[k]].g.x, w.pts[w.order[k]].g.y, w.pts[w.order[k]].line);
+#endif
     for (int ch = 0; ch < w.n_chains; ch++)
         if (w.chain_start[ch + 1] - w.chain_start[ch] >= p->min_points)
             split(p, &w, w.chain_start[ch], w.chain_start[ch + 1] - 1);
