@@ -57,7 +57,8 @@
 extern "C" {
 #endif
 
-#define CB_LINE_MAX_POINTS 256
+#define CB_LINE_MAX_POINTS 384
+#define CB_LINE_ROW_BASE 10000 /* cb_line_point.line of the first image row's points */
 #define CB_LINE_MAX_PIECES 32
 
 struct cb_line_params {
@@ -66,6 +67,7 @@ struct cb_line_params {
     float link_m;         /* m, longest link between points of one chain */
     float split_m;        /* m, Douglas-Peucker tolerance and merge offset */
     int min_points;       /* points of a fitted line */
+    int row_spacing;      /* px at 320 px width between the image rows also crossed (0: none) */
     float merge_deg;      /* deg, direction difference of pieces merged into one line */
     float circle_radius;  /* m, the centre circle (to the line's middle) */
     float circle_tol;     /* fraction of the radius */
@@ -79,7 +81,7 @@ struct cb_line_params {
 struct cb_line_point {
     float u, v;             /* px */
     struct cb_vec2 g;       /* m, robot frame */
-    int line;               /* scanline index */
+    int line;               /* scanline index, or CB_LINE_ROW_BASE + (row from the bottom) * reach / 2 */
     float sigma;            /* m, ground error of half a sampling step down the scanline there */
     int across;             /* 1: found by a row across a line seen along its scanline */
 };

@@ -19,6 +19,7 @@ void cb_line_default_params(struct cb_line_params *p)
     p->link_m = 0.35f;
     p->split_m = 0.04f;
     p->min_points = 4;
+    p->row_spacing = 8;
     p->merge_deg = 10.0f;
     p->circle_radius = 0.65f;
     p->circle_tol = 0.15f;
@@ -121,6 +122,66 @@ static int along_points(const struct cb_line_params *p, const struct cb_camera *
     return n;
 }
 
+/* A green, white, green triple ending at sample u on row v (white from wa
+ * to wb, samples `step` apart): its middle is a point when the white is
+ * at most max_run_m long on the ground. */
+static int row_point(const struct cb_line_params *p, const struct cb_camera *cam, int wa, int wb, int v, int step,
+                     int line, struct cb_line_point *pts, int n)
+{
+    struct cb_vec2 a, b, m;
+    float um = 0.5f * (float)(wa + wb);
+    if (ground(cam, (float)wa - 0.5f * (float)step, (float)v, &a) != 0 ||
+        ground(cam, (float)wb + 0.5f * (float)step, (float)v, &b) != 0 || ground(cam, um, (float)v, &m) != 0 ||
+        cb_vec2_dist(a, b) > p->max_run_m)
+        return n;
+    /* Sampling error across the row: half a step at that range. */
+    float d = cb_vec2_dist(m, cb_vec2_make(cam->camera_to_robot.trans.x, cam->camera_to_robot.trans.y));
+    return add_point(p, pts, n, um, (float)v, m, line, 0, d * 0.5f * (float)step / cam->focal_px);
+}
+
+/* Image rows every row_spacing px from the bottom up to where the ground is
+ * max_dist_m away (at the centre column), stepped every 2nd pixel: lines
+ * running away from the robot look upright in the image and fall between
+ * the scanlines, which run down the image; the rows cross them. Their
+ * points are numbered after the scanlines' (line = CB_LINE_ROW_BASE +
+ * row * reach / 2) so that a row's points link to the next two rows'. */
+static int row_points(const struct cb_line_params *p, const struct cb_camera *cam, const struct cb_image *img,
+                      const struct cb_colortable *t, int reach, struct cb_line_point *pts, int n, int max)
+{
+    int spacing = p->row_spacing * img->width / 320, step = 2, row = 0;
+    if (p->row_spacing <= 0 || spacing < 1)
+        return n;
+    for (int v = img->height - 1 - spacing / 2; v >= 0 && n < max; v -= spacing, row++) {
+        struct cb_vec2 c;
+        if (ground(cam, 0.5f * (float)img->width, (float)v, &c) != 0 || cb_vec2_norm(c) > p->max_dist_m)
+            break;
+        int line = CB_LINE_ROW_BASE + row * (reach / 2 > 0 ? reach / 2 : 1);
+        int prev_cls = -1, cls = -1, run0 = 0, wa = -1, wb = -1, white_after_green = 0;
+        for (int u = 0; u < img->width && n < max; u += step) {
+            int k = cb_scan_classify_pixel(t, img, u, v);
+            if (k == cls)
+                continue;
+            /* The run of cls [run0, u - step] ends here. */
+            if (cls == CB_COLOR_WHITE) {
+                white_after_green = prev_cls == CB_COLOR_GREEN;
+                wa = run0, wb = u - step;
+            } else if (cls == CB_COLOR_GREEN && white_after_green && wa >= 0) {
+                n = row_point(p, cam, wa, wb, v, step, line, pts, n);
+                white_after_green = 0;
+            }
+            if (cls == CB_COLOR_GREEN && k == CB_COLOR_WHITE)
+                prev_cls = CB_COLOR_GREEN;
+            else if (cls != CB_COLOR_WHITE)
+                prev_cls = cls;
+            cls = k;
+            run0 = u;
+        }
+        if (cls == CB_COLOR_GREEN && white_after_green && wa >= 0 && n < max)
+            n = row_point(p, cam, wa, wb, v, step, line, pts, n);
+    }
+    return n;
+}
+
 int cb_line_points(const struct cb_line_params *p, const struct cb_scan *scan, const struct cb_camera *cam,
                    const struct cb_image *img, const struct cb_colortable *t, struct cb_line_point *pts, int max)
 {
@@ -144,6 +205,12 @@ int cb_line_points(const struct cb_line_params *p, const struct cb_scan *scan, c
             }
             n = add_point(p, pts, n, um, vm, m, li, 0, half_step_sigma(cam, m, (float)r[i].step));
         }
+    }
+    if (img && t) {
+        int top = 0;
+        for (int i = 0; i < scan->n_lines; i++)
+            top = scan->lines[i].level > top ? scan->lines[i].level : top;
+        n = row_points(p, cam, img, t, 2 << top, pts, n, max);
     }
     return n;
 }

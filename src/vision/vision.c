@@ -35,6 +35,7 @@ static const struct cb_param_desc vision_params[] = {
     CB_PARAM_F(struct cb_vision_params, "lines", "link", line.link_m, 0.01, 2.0),
     CB_PARAM_F(struct cb_vision_params, "lines", "split", line.split_m, 0.001, 0.5),
     CB_PARAM_I(struct cb_vision_params, "lines", "min_points", line.min_points, 2, 64),
+    CB_PARAM_I(struct cb_vision_params, "lines", "row_spacing", line.row_spacing, 0, 64),
     CB_PARAM_F(struct cb_vision_params, "lines", "merge_deg", line.merge_deg, 0.1, 45.0),
     CB_PARAM_F(struct cb_vision_params, "circle", "radius", line.circle_radius, 0.1, 5.0),
     CB_PARAM_F(struct cb_vision_params, "circle", "tolerance", line.circle_tol, 0.01, 1.0),
