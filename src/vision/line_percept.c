@@ -444,6 +444,53 @@ static int ground_class(const struct cb_camera *cam, const struct cb_image *img,
     return c == CB_COLOR_WHITE ? 1 : (c == CB_COLOR_GREEN ? 0 : -1);
 }
 
+/* 1 when ground point g looks white in the image within 1 px (3x3), 0 when
+ * not, -1 when it is out of the image (1 px margin) or behind the camera. */
+static int white_near(const struct cb_camera *cam, const struct cb_image *img, const struct cb_colortable *t,
+                      struct cb_vec2 g)
+{
+    float u, v;
+    if (cb_camera_project_point(cam, cb_vec3_make(g.x, g.y, 0.0f), &u, &v) != 0)
+        return -1;
+    int iu = (int)lrintf(u), iv = (int)lrintf(v);
+    if (iu < 1 || iv < 1 || iu >= img->width - 1 || iv >= img->height - 1)
+        return -1;
+    for (int dv = -1; dv <= 1; dv++)
+        for (int du = -1; du <= 1; du++)
+            if (cb_scan_classify_pixel(t, img, iu + du, iv + dv) == CB_COLOR_WHITE)
+                return 1;
+    return 0;
+}
+
+/* The image's word on a fitted circle: at 32 points around it (those in
+ * the image and within max_dist_m) the line must be painted (white within
+ * 1 px) at 70 % of them, and 0.15 m inside and outside it not at 70 % (a
+ * circle through a goal's white supports or through bits of straight lines
+ * passes over green and white alike). At least 8 points must be checkable. */
+static int circle_painted(const struct cb_line_params *p, const struct cb_camera *cam, const struct cb_image *img,
+                          const struct cb_colortable *t, const struct cb_circle *c)
+{
+    int seen = 0, on = 0, off_seen = 0, off_clear = 0;
+    for (int k = 0; k < 32; k++) {
+        float a = (float)k * (float)(2.0 * CB_PI / 32.0), ca = cosf(a), sa = sinf(a);
+        struct cb_vec2 q = cb_vec2_make(c->cx + c->r * ca, c->cy + c->r * sa);
+        if (cb_vec2_norm(q) > p->max_dist_m)
+            continue;
+        int w = white_near(cam, img, t, q);
+        if (w < 0)
+            continue;
+        seen++;
+        on += w;
+        for (int side = -1; side <= 1; side += 2) {
+            float r = c->r + 0.15f * (float)side;
+            int x = white_near(cam, img, t, cb_vec2_make(c->cx + r * ca, c->cy + r * sa));
+            if (x >= 0)
+                off_seen++, off_clear += !x;
+        }
+    }
+    return seen >= 8 && (float)on >= 0.7f * (float)seen && (float)off_clear >= 0.7f * (float)off_seen;
+}
+
 /* Beyond X along the extension of an arm (0.1, 0.15, 0.2 m past it): the
  * majority of 1 white (the line goes on), 0 green (it ends), -1 unknown. */
 static int beyond(const struct cb_camera *cam, const struct cb_image *img, const struct cb_colortable *t,
@@ -609,7 +656,7 @@ void cb_line_detect(const struct cb_line_params *p, const struct cb_scan *scan, 
             nq++;
         }
     struct cb_circle circle;
-    if (fit_circle(p, q, nq, &circle) == 0) {
+    if (fit_circle(p, q, nq, &circle) == 0 && (!img || !t || circle_painted(p, cam, img, t, &circle))) {
         out->circle_seen = 1;
         out->circle.centre = cb_vec2_make(circle.cx, circle.cy);
         out->circle.confidence = 1.0f - 0.5f * circle.rms / p->circle_rms_m;
