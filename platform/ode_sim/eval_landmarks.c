@@ -365,6 +365,8 @@ static void circle_corners(struct eval_landmarks *a, const struct render_frame *
                         wrap_deg(cb_vec2_angle(pc->circle.centre) - cb_vec2_angle(t)));
         }
         if (o->pixels >= 8 && td <= LM_RANGE) {
+            if (getenv("EVAL_DEBUG") && !match)
+                fprintf(stderr, "debug: frame %u circle missed: samples=%d dist=%.2f\n", pc->frame, o->pixels, td);
             a->circle.in_view++;
             a->circle.found += match;
         }
@@ -413,9 +415,25 @@ static void circle_corners(struct eval_landmarks *a, const struct render_frame *
         if (cb_vec2_norm(xy(to_robot(pose, o->pos))) > LM_RANGE)
             continue;
         struct eval_lm_count *k = &a->corner[o->type == RENDER_OBJ_CORNER_T];
-        if (getenv("EVAL_DEBUG") && !found[j])
-            fprintf(stderr, "debug: frame %u corner type=%d missed at u=%.0f v=%.0f dist=%.2f\n", pc->frame,
-                    o->type == RENDER_OBJ_CORNER_T, o->u, o->v, o->dist);
+        if (getenv("EVAL_DEBUG") && !found[j]) {
+            /* Which stage lost it: lines through the corner seen (within
+             * 0.1 m of it, their nearest point within 0.25 m), directions. */
+            struct cb_vec2 t = xy(to_robot(pose, o->pos));
+            int near_lines = 0;
+            float dirs[4] = {0};
+            for (int i = 0; i < pc->n_lines; i++) {
+                struct cb_vec2 p0 = pc->lines[i].p0, p1 = pc->lines[i].p1, d = cb_vec2_sub(p1, p0);
+                float len = cb_vec2_norm(d);
+                if (len < 1e-3f)
+                    continue;
+                float s = cb_vec2_dot(cb_vec2_sub(t, p0), d) / len, off = fabsf(cb_vec2_cross(d, cb_vec2_sub(t, p0))) / len;
+                float gap = s < 0.0f ? -s : (s > len ? s - len : 0.0f);
+                if (off < 0.1f && gap < 0.25f && near_lines < 4)
+                    dirs[near_lines++] = atan2f(d.y, d.x) * 57.3f;
+            }
+            fprintf(stderr, "debug: frame %u corner type=%d missed at u=%.0f v=%.0f dist=%.2f circle=%d lines_near=%d dirs=%.0f,%.0f,%.0f\n",
+                    pc->frame, o->type == RENDER_OBJ_CORNER_T, o->u, o->v, o->dist, pc->circle_seen, near_lines, dirs[0], dirs[1], dirs[2]);
+        }
         k->in_view++;
         k->found += found[j];
     }

@@ -23,7 +23,7 @@ void cb_line_default_params(struct cb_line_params *p)
     p->merge_deg = 10.0f;
     p->circle_radius = 0.65f;
     p->circle_tol = 0.15f;
-    p->circle_rms_m = 0.02f;
+    p->circle_rms_m = 0.025f;
     p->circle_min_arc = 1.0f;
     p->corner_tol_deg = 20.0f;
     p->corner_gap_m = 0.25f;
@@ -333,28 +333,49 @@ static int circle3(struct cb_point2 a, struct cb_point2 b, struct cb_point2 c, s
     return 0;
 }
 
-/* The centre circle among the n points q (m): circles through spread
- * triples of the pool (deterministic: i, i + n/3, i + 2n/3) whose radius is
- * the field's, the one with most points within 2 split_m wins; Kasa's fit
- * and the geometric refinement on its points; then the radius, rms, arc
- * and count checks. Returns 0 and c, or -1. */
-static int fit_circle(const struct cb_line_params *p, struct cb_point2 *q, int n, struct cb_circle *c)
+/* Points of q within band of circle t (squared distances: no root). */
+static int circle_inliers(const struct cb_point2 *q, int n, const struct cb_circle *t, float band)
+{
+    float lo = t->r > band ? (t->r - band) * (t->r - band) : 0.0f, hi = (t->r + band) * (t->r + band);
+    int in = 0;
+    for (int k = 0; k < n; k++) {
+        float dx = q[k].x - t->cx, dy = q[k].y - t->cy, d2 = dx * dx + dy * dy;
+        in += d2 >= lo && d2 <= hi;
+    }
+    return in;
+}
+
+/* The centre circle among the n points q (m), which come chain by chain
+ * (chain j is q[cs[j] .. cs[j + 1])): circles through the first, middle
+ * and last point of every chain of 5 or more points (an arc's chain bends
+ * with it), and through spread triples of the pool (i, i + n/3, i + 2n/3),
+ * whose radius is the field's; the one with most points within 2 split_m
+ * wins; Kasa's fit and the geometric refinement on its points; then the
+ * radius, rms, arc and count checks. Returns 0 and c, or -1. */
+static int fit_circle(const struct cb_line_params *p, struct cb_point2 *q, int n, const int *cs, int n_chains,
+                      struct cb_circle *c)
 {
     struct cb_circle best;
     int best_in = 0, step = n / 24 > 1 ? n / 24 : 1;
     float band = 2.0f * p->split_m;
     if (n < 8)
         return -1;
-    for (int i = 0; i < n / 3; i += step) {
+    for (int j = 0; j < n_chains + n / 3; j++) {
         struct cb_circle t;
-        if (circle3(q[i], q[i + n / 3], q[i + 2 * (n / 3)], &t) != 0 ||
-            fabsf(t.r - p->circle_radius) > p->circle_tol * p->circle_radius)
-            continue;
-        int in = 0;
-        for (int k = 0; k < n; k++) {
-            float dx = q[k].x - t.cx, dy = q[k].y - t.cy;
-            in += fabsf(sqrtf(dx * dx + dy * dy) - t.r) <= band;
+        int a, b, e;
+        if (j < n_chains) {
+            a = cs[j], e = cs[j + 1] - 1, b = (a + e) / 2;
+            if (e - a < 4)
+                continue;
+        } else {
+            a = (j - n_chains) * step;
+            if (a >= n / 3)
+                break;
+            b = a + n / 3, e = a + 2 * (n / 3);
         }
+        if (circle3(q[a], q[b], q[e], &t) != 0 || fabsf(t.r - p->circle_radius) > p->circle_tol * p->circle_radius)
+            continue;
+        int in = circle_inliers(q, n, &t, band);
         if (in > best_in)
             best_in = in, best = t;
     }
@@ -464,7 +485,7 @@ static int white_near(const struct cb_camera *cam, const struct cb_image *img, c
 
 /* The image's word on a fitted circle: at 32 points around it (those in
  * the image and within max_dist_m) the line must be painted (white within
- * 1 px) at 70 % of them, and 0.15 m inside and outside it not at 70 % (a
+ * 1 px) at 60 % of them, and 0.15 m inside and outside it not at 70 % (a
  * circle through a goal's white supports or through bits of straight lines
  * passes over green and white alike). At least 8 points must be checkable. */
 static int circle_painted(const struct cb_line_params *p, const struct cb_camera *cam, const struct cb_image *img,
@@ -488,7 +509,7 @@ static int circle_painted(const struct cb_line_params *p, const struct cb_camera
                 off_seen++, off_clear += !x;
         }
     }
-    return seen >= 8 && (float)on >= 0.7f * (float)seen && (float)off_clear >= 0.7f * (float)off_seen;
+    return seen >= 8 && (float)on >= 0.6f * (float)seen && (float)off_clear >= 0.7f * (float)off_seen;
 }
 
 /* Beyond X along the extension of an arm (0.1, 0.15, 0.2 m past it): the
@@ -649,14 +670,22 @@ void cb_line_detect(const struct cb_line_params *p, const struct cb_scan *scan, 
             for (int j = 0; j < w.piece_n[i]; j++)
                 on_long[w.order[w.piece_start[i] + j]] = 1;
     }
-    for (int i = 0; i < w.n; i++)
-        if (!on_long[i]) {
+    int cs[CB_LINE_MAX_POINTS + 1], n_cs = 0;
+    for (int ch = 0; ch < w.n_chains; ch++) {
+        cs[n_cs] = nq;
+        for (int k = w.chain_start[ch]; k < w.chain_start[ch + 1]; k++) {
+            int i = w.order[k];
+            if (on_long[i])
+                continue;
             q[nq].x = w.pts[i].g.x;
             q[nq].y = w.pts[i].g.y;
             nq++;
         }
+        n_cs += nq > cs[n_cs];
+    }
+    cs[n_cs] = nq;
     struct cb_circle circle;
-    if (fit_circle(p, q, nq, &circle) == 0 && (!img || !t || circle_painted(p, cam, img, t, &circle))) {
+    if (fit_circle(p, q, nq, cs, n_cs, &circle) == 0 && (!img || !t || circle_painted(p, cam, img, t, &circle))) {
         out->circle_seen = 1;
         out->circle.centre = cb_vec2_make(circle.cx, circle.cy);
         out->circle.confidence = 1.0f - 0.5f * circle.rms / p->circle_rms_m;
