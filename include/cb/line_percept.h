@@ -1,8 +1,10 @@
 /* Line perception (the report's §3.2.3): field lines, the centre circle and
  * the line corners, all on the ground plane in the robot frame.
  *
- * Important points: on one scanline a green run, then a white run, then a
- * green run; the white run's middle is the point (a green->white and the
+ * Important points: on one scanline (and on image rows every row_spacing
+ * px from the bottom up to max_dist_m: lines running away from the robot
+ * look upright and fall between the scanlines) a green run, then a white
+ * run, then a green run; the white run's middle is the point (a green->white and the
  * next white->green transition), kept when its ground projection is at most
  * max_run_m long (a line crossed at a slant; longer white is a robot or a
  * goal support) and within max_dist_m. A longer white run between green is
@@ -25,17 +27,26 @@
  * Centre circle, first (the report runs it on the fitted lines): the
  * points not on a line longer than the circle's diameter (its arc breaks
  * into short chords; field lines are longer) are searched for circles of
- * the field's radius (+- circle_tol) through spread triples of them; the
- * one with the most points within 2 split_m is refitted on those (Kasa's
- * algebraic fit, then the geometric refinement of ball_percept.h) and
- * accepted with at least 8 points, rms under circle_rms_m and an arc of at
- * least circle_min_arc rad. When it is found its chords are not reported
+ * the field's radius (+- circle_tol) through the first, middle and last
+ * point of every chain of 5 or more (an arc's chain bends with it) and
+ * through spread triples of them; the one with the most points within
+ * 2 split_m is refitted on those (Kasa's algebraic fit, then the geometric
+ * refinement of ball_percept.h) and accepted with at least 12 points, rms
+ * under circle_rms_m and an arc of at least circle_min_arc rad, and then
+ * only when the image shows it painted: white within 1 px at 60 % of the
+ * 32 points around it that are in the image, not white 0.15 m inside and
+ * outside at 70 % (fits through a goal's white supports or bits of
+ * straight lines fail that). When it is found its chords are not reported
  * as lines and the corners are not searched (the chords' many
  * intersections make false corners).
  *
  * Corners (otherwise): two lines whose directions differ by
- * 90 +- corner_tol_deg, each at least corner_gap_m long, meet at X. Both must be seen near X: each segment's
- * nearest point to X within corner_gap_m. X near an end of both is an L,
+ * 90 +- corner_tol_deg, each at least corner_gap_m / 2 long (an arm seen
+ * for 12 cm still has a direction; requiring the whole gap lost a third of
+ * the L corners, cerberus-eval vision --seed 3000), meet at X. Both must be
+ * seen near X: each segment's nearest point to X within corner_gap_m. A
+ * segment shorter than 2 corner_gap_m counts as ending at X (the image
+ * check below decides what goes on beyond it). X near an end of both is an L,
  * near an end of one and inside the other (farther than corner_gap_m from
  * its ends) a T; inside both (a crossing) is none of the field's corners
  * and is dropped. Last, the image is asked: X must be painted (white within

@@ -411,8 +411,8 @@ int cb_line_corner(const struct cb_line_params *p, const struct cb_line_fit *a, 
                    struct cb_corner_percept *c)
 {
     float cr = cb_vec2_cross(a->dir, b->dir);
-    if (a->s1 - a->s0 < p->corner_gap_m || b->s1 - b->s0 < p->corner_gap_m)
-        return 0; /* too short to tell an end from an inside, or an arc's chord */
+    if (a->s1 - a->s0 < 0.5f * p->corner_gap_m || b->s1 - b->s0 < 0.5f * p->corner_gap_m)
+        return 0; /* too short for a direction, or an arc's chord */
     if (fabsf(cr) < cosf(p->corner_tol_deg * DEG))
         return 0; /* not 90 +- tol degrees apart */
     struct cb_vec2 d = cb_vec2_sub(b->centre, a->centre);
