@@ -20,7 +20,7 @@ for name in post_blue_left post_blue_right post_yellow_left post_yellow_right ci
 done
 echo "$out" | grep -qE "^vision: object=line percepts=[0-9]+ true=[0-9]+ in_view=[0-9]+ precision=$num recall_3m=$num angle_deg_med=$num$"
 check "line line" $?
-echo "$out" | grep -qE "^vision: object=post matched=[0-9]+ identity_error=$num dist_rel_med=$num bearing_deg_med=$num$"
+echo "$out" | grep -qE "^vision: object=post matched=[0-9]+ behind_goal_line=[0-9]+ identity_error=$num dist_rel_med=$num bearing_deg_med=$num$"
 check "post identity line" $?
 "$E" fit-distance --seed 7 --frames 60 --out "$T/a.ini" > "$T/fit.txt" 2>/dev/null; check "fit-distance runs" $?
 [ "$(grep -cE "^fit: model=(post_width|post_height|ball_radius) pairs=[0-9]+ inliers=[0-9]+ fitted=[01] a=" "$T/fit.txt")" = 3 ]
