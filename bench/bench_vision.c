@@ -19,7 +19,7 @@ __attribute__((noinline)) int bench_vision_frame(const struct cb_vision_params *
                                                  const struct cb_image *img, struct cb_ball_percept *balls)
 {
     cb_scan_run(&p->scan, cam, img, &table, &scan);
-    return cb_ball_detect(&p->ball, &scan, cam, img, &table, balls, CB_MAX_BALLS);
+    return cb_ball_detect(&p->ball, &p->distance.model[CB_DIST_BALL_RADIUS], &scan, cam, img, &table, balls, CB_MAX_BALLS);
 }
 
 int main(int argc, char **argv)

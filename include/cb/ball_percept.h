@@ -27,6 +27,7 @@
 #define CB_BALL_PERCEPT_H
 
 #include "cb/colortable.h"
+#include "cb/distance_model.h"
 #include "cb/image.h"
 #include "cb/percepts.h"
 #include "cb/scanlines.h"
@@ -68,9 +69,11 @@ int cb_circle_fit_kasa(const struct cb_point2 *pts, int n, struct cb_circle *out
 int cb_circle_fit_refine(const struct cb_point2 *pts, int n, int iterations, struct cb_circle *c);
 
 /* Finds balls among the orange runs of scan (made on image with table t and
- * camera cam). Writes up to max percepts to out, best first, and returns how
- * many. */
-int cb_ball_detect(const struct cb_ball_params *p, const struct cb_scan *scan, const struct cb_camera *cam,
+ * camera cam), distances from radius_model (config/distance.ini's
+ * ball_radius; NULL: R / sin(atan(r / f))) and the projection as above.
+ * Writes up to max percepts to out, best first, and returns how many. */
+int cb_ball_detect(const struct cb_ball_params *p, const struct cb_distance_model *radius_model,
+                   const struct cb_scan *scan, const struct cb_camera *cam,
                    const struct cb_image *image, const struct cb_colortable *t, struct cb_ball_percept *out,
                    int max);
 

@@ -366,20 +366,38 @@ static int fit(const struct ball_ctx *b, const struct cb_ball_params *p, float x
     return 0;
 }
 
-static void locate(const struct cb_ball_params *p, const struct cb_camera *cam, const struct cb_circle *c,
-                   struct cb_ball_percept *out, float *agreement)
+/* Distance (m, along the viewing ray with unit direction d) from the
+ * radius r px: the fitted model (ground distance from the camera's ground
+ * point for the radius at 320 px width, turned along the ray) when there is
+ * one and it gives at least 0.1 m (its power law turns negative for a ball
+ * at the feet), else R / sin(atan(r / f)). */
+static float radius_distance(const struct cb_ball_params *p, const struct cb_distance_model *m,
+                             const struct cb_camera *cam, float r, struct cb_vec3 d)
+{
+    float dr = cb_ball_distance_from_radius(p->radius, r, cam->focal_px), hor = sqrtf(d.x * d.x + d.y * d.y);
+    if (!m || hor < 0.05f)
+        return dr;
+    float g = cb_distance_model_eval(m, r * 320.0f / (float)cam->width);
+    return g >= 0.1f ? g / hor : dr;
+}
+
+static void locate(const struct cb_ball_params *p, const struct cb_distance_model *m, const struct cb_camera *cam,
+                   const struct cb_circle *c, struct cb_ball_percept *out, float *agreement)
 {
     const struct cb_vec3 *pos = &cam->camera_to_robot.trans;
     struct cb_vec3 d = cb_camera_ray(cam, c->cx, c->cy), ball;
-    float dr = cb_ball_distance_from_radius(p->radius, c->r, cam->focal_px), dist = dr;
+    float dr = radius_distance(p, m, cam, c->r, d), dist = dr;
     float h = pos->z - p->radius;
+    /* The foot (the ball's lowest point) in the image: the projection is
+     * measured; a ball cut by the image's bottom edge has only the radius. */
+    int foot = c->cy + c->r < (float)cam->height - 1.0f;
     *agreement = 1.0f;
     if (d.z < -1e-4f && h > 0.0f) {
         float sin_e = -d.z, cos_e = sqrtf(1.0f - sin_e * sin_e);
         float dp = h / sin_e;
         float sr = dr * p->sigma_radius / c->r;
         float sp = dp * dp * cos_e / h * p->sigma_angle;
-        float wr = 1.0f / (sr * sr + 1e-9f), wp = 1.0f / (sp * sp + 1e-9f);
+        float wr = 1.0f / (sr * sr + 1e-9f), wp = foot ? 1.0f / (sp * sp + 1e-9f) : 0.0f;
         dist = (wr * dr + wp * dp) / (wr + wp);
         *agreement = dr < dp ? dr / dp : dp / dr;
     }
@@ -391,7 +409,8 @@ static void locate(const struct cb_ball_params *p, const struct cb_camera *cam, 
     out->radius = (int16_t)round_px(c->r);
 }
 
-int cb_ball_detect(const struct cb_ball_params *p, const struct cb_scan *scan, const struct cb_camera *cam,
+int cb_ball_detect(const struct cb_ball_params *p, const struct cb_distance_model *radius_model,
+                   const struct cb_scan *scan, const struct cb_camera *cam,
                    const struct cb_image *image, const struct cb_colortable *t, struct cb_ball_percept *out,
                    int max)
 {
@@ -426,7 +445,7 @@ int cb_ball_detect(const struct cb_ball_params *p, const struct cb_scan *scan, c
         fill = fill_ratio(&b, &c);
         if (fill < p->min_fill)
             continue;
-        locate(p, cam, &c, &bp, &agreement);
+        locate(p, radius_model, cam, &c, &bp, &agreement);
         if (agreement < p->min_agreement)
             continue;
         fit_term = c.rms / (0.1f * c.r + 0.5f);

@@ -125,7 +125,7 @@ void cb_vision_step(struct cb_vision *v, const struct cb_vision_params *p, const
         return;
     }
     cb_scan_run(&p->scan, camera, image, &v->table, &v->scan);
-    out->n_balls = cb_ball_detect(&p->ball, &v->scan, camera, image, &v->table, out->balls, CB_MAX_BALLS);
+    out->n_balls = cb_ball_detect(&p->ball, &p->distance.model[CB_DIST_BALL_RADIUS], &v->scan, camera, image, &v->table, out->balls, CB_MAX_BALLS);
     out->n_posts = cb_goal_detect(&p->goal, &p->distance, &v->scan, camera, image, &v->table, &v->goals, out->posts,
                                   CB_MAX_POSTS);
     cb_line_detect(&p->line, &v->scan, camera, image, &v->table, out);
