@@ -114,6 +114,61 @@ static void test_finds_synthetic_balls_near_and_far(void **state)
         }
 }
 
+/* A ball 0.6 m ahead with a distance model that says 0.7 m whatever the
+ * radius (a = 0, c = 0.7): cut by the image's bottom edge (its foot out of
+ * the image) the model alone gives the distance, 0.7 m from the camera's
+ * ground point (0.05 m ahead of the robot's origin); seen whole, the
+ * projection (exact here) comes in. */
+static float ball_dist_with_constant_model(float pitch, int *n)
+{
+    struct cb_vision_params vp;
+    struct cb_colortable table;
+    struct cb_camera cam;
+    struct cb_image img = {pixels, 320, 240, 0, 0};
+    struct cb_percepts out;
+    struct cb_vec3 ball = cb_vec3_make(0.6f, 0.0f, 0.043f);
+    float u, v;
+    cb_vision_default_params(&vp);
+    vp.distance.model[CB_DIST_BALL_RADIUS].a = 0.0f;
+    vp.distance.model[CB_DIST_BALL_RADIUS].c = 0.7f;
+    synth_table(&table);
+    synth_camera(pitch, 0.0f, 0.0f, 320, 240, &cam);
+    synth_fill(pixels, 320, 240);
+    assert_int_equal(cb_camera_project_point(&cam, ball, &u, &v), 0);
+    float r = cam.focal_px * tanf(asinf(0.043f / cb_vec3_norm(cb_vec3_sub(ball, cam.camera_to_robot.trans))));
+    synth_disc(pixels, 320, 240, u, v, r);
+    cb_vision_init(&vision, &vp);
+    cb_vision_set_colortable(&vision, &table);
+    cb_vision_step(&vision, &vp, &img, &cam, &out);
+    *n = out.n_balls;
+    return out.n_balls ? out.balls[0].dist : -1.0f;
+}
+
+static void test_ball_cut_at_the_bottom_takes_the_model_distance(void **state)
+{
+    struct cb_camera cam;
+    float cut = -1.0f, whole = -1.0f;
+    int n;
+    (void)state;
+    /* The pitch that puts the ball's centre 0.3 radii above the bottom edge. */
+    for (float pitch = 0.0f; pitch < 0.8f && cut < 0.0f; pitch += 0.005f) {
+        float u, v;
+        synth_camera(pitch, 0.0f, 0.0f, 320, 240, &cam);
+        if (cb_camera_project_point(&cam, cb_vec3_make(0.6f, 0.0f, 0.043f), &u, &v) == 0 && v < 239.0f - 3.0f &&
+            v > 239.0f - 8.0f)
+            cut = pitch;
+    }
+    assert_true(cut > 0.0f);
+    assert_near(ball_dist_with_constant_model(cut, &n), 0.05 + 0.7, 0.01);
+    assert_int_equal(n, 1);
+    whole = ball_dist_with_constant_model(0.6f, &n); /* the ball near the image's middle */
+    assert_int_equal(n, 1);
+    /* Seen whole, the projection (exact: 0.6) and the model (0.75) are
+     * averaged by inverse variance; at 0.6 m their sigmas are about equal
+     * (1.4 and 1.3 cm with the defaults), so the result lies between. */
+    assert_true(whole > 0.62f && whole < 0.72f);
+}
+
 static void test_no_ball_on_an_empty_carpet_or_without_a_table(void **state)
 {
     struct cb_vision_params vp;
@@ -182,6 +237,7 @@ int main(void)
         cmocka_unit_test(test_kasa_and_refine_are_exact_on_exact_points),
         cmocka_unit_test(test_distance_from_radius_uses_the_focal_length),
         cmocka_unit_test(test_finds_synthetic_balls_near_and_far),
+        cmocka_unit_test(test_ball_cut_at_the_bottom_takes_the_model_distance),
         cmocka_unit_test(test_no_ball_on_an_empty_carpet_or_without_a_table),
         cmocka_unit_test(test_thin_orange_stripe_is_not_a_ball),
     };

@@ -99,6 +99,72 @@ static void test_lone_post_without_its_top_gets_no_identity(void **state)
     assert_int_equal(out.n_posts, 0);
 }
 
+/* A lone post, its top out of the image, with the goal line and the
+ * penalty area's side line (0.3 m outside the post, 0.6 m into the field)
+ * painted: the line tells the side. */
+static void lone_post_with_penalty_line(float goal_y, float pen_y, struct cb_percepts *out)
+{
+    struct cb_camera cam;
+    synth_scene_init(&scene);
+    synth_scene_goal(&scene, 2.0f, goal_y, CB_COLOR_BLUE, 1);
+    synth_scene_line(&scene, 2.0f, -3.0f, 2.0f, 3.0f);
+    synth_scene_line(&scene, 2.0f, pen_y, 1.4f, pen_y);
+    run(0.35f, &cam, out);
+}
+
+static void test_lone_post_without_its_top_takes_its_side_from_the_penalty_line(void **state)
+{
+    struct cb_percepts out;
+    (void)state;
+    lone_post_with_penalty_line(-0.6f, 0.4f, &out); /* left post at y = 0.1, its T at y = 0.4 */
+    assert_int_equal(out.n_posts, 1);
+    assert_int_equal(out.posts[0].id, CB_POST_BLUE_LEFT);
+    /* Distance within the issue's 8 %: with the top cut off the width model
+     * (fitted on the renderer, whose edges are softer than these) weighs most. */
+    assert_near(out.posts[0].dist, sqrtf(2.0f * 2.0f + 0.1f * 0.1f), 0.08 * 2.0);
+    assert_near(out.posts[0].bearing, atan2f(0.1f, 2.0f), CB_DEG2RAD(1.0));
+    lone_post_with_penalty_line(0.6f, -0.4f, &out); /* right post at y = -0.1, its T at y = -0.4 */
+    assert_int_equal(out.n_posts, 1);
+    assert_int_equal(out.posts[0].id, CB_POST_BLUE_RIGHT);
+    assert_near(out.posts[0].bearing, atan2f(-0.1f, 2.0f), CB_DEG2RAD(1.0));
+}
+
+/* cb_goal_side_from_lines on hand-made percepts: the yellow goal's left
+ * post (3, 0.7) seen from the origin (world = robot frame), its penalty T
+ * at (3, 1); then the whole scene turned by 60 deg about the robot. */
+static void test_side_from_lines_geometry(void **state)
+{
+    struct cb_percepts pc;
+    (void)state;
+    for (int turn = 0; turn < 2; turn++) {
+        float a = turn ? CB_DEG2RAD(60.0f) : 0.0f, c = cosf(a), s = sinf(a);
+#define ROT(x, y) cb_vec2_make(c * (x) - s * (y), s * (x) + c * (y))
+        memset(&pc, 0, sizeof pc);
+        pc.n_lines = 1;
+        pc.lines[0].p0 = ROT(3.0f, 1.0f), pc.lines[0].p1 = ROT(2.4f, 1.0f);
+        assert_int_equal(cb_goal_side_from_lines(ROT(3.0f, 0.7f), &pc), 1);
+        /* The right post (3, -0.7) and its T at (3, -1). */
+        pc.lines[0].p0 = ROT(3.0f, -1.0f), pc.lines[0].p1 = ROT(2.4f, -1.0f);
+        assert_int_equal(cb_goal_side_from_lines(ROT(3.0f, -0.7f), &pc), 0);
+        /* A T corner percept alone: at (3, 1), stem pointing -x into the field. */
+        pc.n_lines = 0;
+        pc.n_corners = 1;
+        pc.corners[0].type = CB_CORNER_T;
+        pc.corners[0].pos = ROT(3.0f, 1.0f);
+        pc.corners[0].orientation = CB_PI + a;
+        assert_int_equal(cb_goal_side_from_lines(ROT(3.0f, 0.7f), &pc), 1);
+        /* A line crossing the goal line beside the post (not ending there),
+         * or the goal line itself, tells nothing. */
+        pc.n_corners = 0;
+        pc.n_lines = 1;
+        pc.lines[0].p0 = ROT(3.5f, 1.0f), pc.lines[0].p1 = ROT(2.4f, 1.0f);
+        assert_int_equal(cb_goal_side_from_lines(ROT(3.0f, 0.7f), &pc), -1);
+        pc.lines[0].p0 = ROT(3.0f, -2.0f), pc.lines[0].p1 = ROT(3.0f, 2.0f);
+        assert_int_equal(cb_goal_side_from_lines(ROT(3.0f, 0.7f), &pc), -1);
+#undef ROT
+    }
+}
+
 static void test_bar_box_matches_the_projected_post(void **state)
 {
     struct cb_camera cam;
@@ -172,6 +238,8 @@ int main(void)
         cmocka_unit_test(test_yellow_goal_without_crossbar_decides_by_the_other_post),
         cmocka_unit_test(test_lone_post_with_crossbar_to_its_right_is_a_left_post),
         cmocka_unit_test(test_lone_post_without_its_top_gets_no_identity),
+        cmocka_unit_test(test_lone_post_without_its_top_takes_its_side_from_the_penalty_line),
+        cmocka_unit_test(test_side_from_lines_geometry),
         cmocka_unit_test(test_bar_box_matches_the_projected_post),
         cmocka_unit_test(test_side_confidence_from_the_other_post_and_contradictions),
         cmocka_unit_test(test_empty_carpet_gives_no_posts),

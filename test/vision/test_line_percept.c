@@ -55,6 +55,45 @@ static void test_line_across_the_view_is_one_line_where_it_lies(void **state)
     assert_int_equal(out.circle_seen, 0);
 }
 
+/* A line running straight away from the camera is upright in the image
+ * and can lie between the scanlines: with no scanline at all the image
+ * rows alone find it, every point on it (y = 0.1 m, x from 0.8 to 3 m),
+ * one per row from the bottom to where the ground is max_dist away. */
+static void test_rows_find_a_line_running_away_without_scanlines(void **state)
+{
+    static struct cb_scan scan;
+    static struct cb_colortable table;
+    static struct cb_line_point pts[CB_LINE_MAX_POINTS];
+    struct cb_line_params p;
+    struct cb_camera cam;
+    struct cb_image img = {pixels, 320, 240, 0, 0};
+    (void)state;
+    synth_scene_init(&scene);
+    synth_scene_line(&scene, 0.3f, 0.1f, 3.0f, 0.1f);
+    synth_scene_table(&table);
+    synth_scene_camera(0.4f, 0.0f, 0.0f, 320, 240, &cam);
+    synth_scene_render(&scene, &cam, pixels, 320, 240);
+    cb_line_default_params(&p);
+    memset(&scan, 0, sizeof scan);
+    int n = cb_line_points(&p, &scan, &cam, &img, &table, pts, CB_LINE_MAX_POINTS), rows = 0;
+    for (int v = 239 - p.row_spacing / 2; v >= 0; v -= p.row_spacing) {
+        struct cb_vec3 g;
+        if (cb_camera_project_to_plane(&cam, 160.0f, (float)v, 0.0f, &g) != 0 ||
+            sqrtf(g.x * g.x + g.y * g.y) > p.max_dist_m)
+            break;
+        rows++;
+    }
+    assert_true(rows >= 8);
+    /* The farthest row's point may lie just past max_dist (it is 0.1 m aside). */
+    assert_true(n == rows || n == rows - 1);
+    for (int i = 0; i < n; i++) {
+        assert_near(pts[i].g.y, 0.1, 0.02);
+        assert_true(pts[i].line >= CB_LINE_ROW_BASE);
+    }
+    p.row_spacing = 0; /* rows off: nothing */
+    assert_int_equal(cb_line_points(&p, &scan, &cam, &img, &table, pts, CB_LINE_MAX_POINTS), 0);
+}
+
 static void test_l_corner_where_two_lines_end(void **state)
 {
     struct cb_percepts out;
@@ -128,6 +167,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_tls_fit_is_exact_on_collinear_points),
         cmocka_unit_test(test_line_across_the_view_is_one_line_where_it_lies),
+        cmocka_unit_test(test_rows_find_a_line_running_away_without_scanlines),
         cmocka_unit_test(test_l_corner_where_two_lines_end),
         cmocka_unit_test(test_t_corner_where_a_stem_meets_a_line),
         cmocka_unit_test(test_centre_circle_is_found_and_stops_the_corner_search),
