@@ -122,6 +122,12 @@ static int along_points(const struct cb_line_params *p, const struct cb_camera *
     return n;
 }
 
+/* 1 when run r is a single unclassified sample. */
+static int one_none(const struct cb_scan_run *r)
+{
+    return r->cls == CB_COLOR_NONE && r->v0 == r->v1 && r->u0 == r->u1;
+}
+
 /* A green, white, green triple ending at sample u on row v (white from wa
  * to wb, samples `step` apart): its middle is a point when the white is
  * at most max_run_m long on the ground. */
@@ -156,9 +162,18 @@ static int row_points(const struct cb_line_params *p, const struct cb_camera *ca
         if (ground(cam, 0.5f * (float)img->width, (float)v, &c) != 0 || cb_vec2_norm(c) > p->max_dist_m)
             break;
         int line = CB_LINE_ROW_BASE + row * (reach / 2 > 0 ? reach / 2 : 1);
-        int prev_cls = -1, cls = -1, run0 = 0, wa = -1, wb = -1, white_after_green = 0;
+        int prev_cls = -1, cls = -1, run0 = 0, wa = -1, wb = -1, white_after_green = 0, pending = -1;
         for (int u = 0; u < img->width && n < max; u += step) {
             int k = cb_scan_classify_pixel(t, img, u, v);
+            /* A single unclassified sample inside a run is noise: held
+             * back, and dropped when the next sample is classified. */
+            if (k == CB_COLOR_NONE && pending < 0 && cls != CB_COLOR_NONE) {
+                pending = u;
+                continue;
+            }
+            if (k == CB_COLOR_NONE && pending >= 0)
+                u = pending; /* two in a row: a real run, from the first */
+            pending = -1;
             if (k == cls)
                 continue;
             /* The run of cls [run0, u - step] ends here. */
@@ -190,20 +205,39 @@ int cb_line_points(const struct cb_line_params *p, const struct cb_scan *scan, c
         const struct cb_scanline *ln = &scan->lines[li];
         const struct cb_scan_run *r = &scan->runs[ln->first_run];
         for (int i = 1; i + 1 < ln->n_runs && n < max; i++) {
-            if (r[i].cls != CB_COLOR_WHITE || r[i - 1].cls != CB_COLOR_GREEN || r[i + 1].cls != CB_COLOR_GREEN)
+            /* The white may be broken by single unclassified samples
+             * (noise, the blend at a line's edge): white, one none, white
+             * is one white stretch i..j, and one none may stand between
+             * it and the green on either side. */
+            int lo = i - 1, j = i, hi;
+            if (r[i].cls != CB_COLOR_WHITE)
                 continue;
+            if (one_none(&r[lo]) && lo > 0)
+                lo--;
+            if (r[lo].cls != CB_COLOR_GREEN)
+                continue;
+            while (j + 2 < ln->n_runs && one_none(&r[j + 1]) && r[j + 2].cls == CB_COLOR_WHITE)
+                j += 2;
+            hi = j + 1;
+            if (hi + 1 < ln->n_runs && one_none(&r[hi]))
+                hi++;
+            if (hi >= ln->n_runs || r[hi].cls != CB_COLOR_GREEN)
+                continue;
+            struct cb_scan_run w = r[i];
+            w.u1 = r[j].u1, w.v1 = r[j].v1;
+            i = j;
             struct cb_vec2 a, b, m;
-            float um = 0.5f * (float)(r[i].u0 + r[i].u1), vm = 0.5f * (float)(r[i].v0 + r[i].v1);
-            if (ground(cam, (float)r[i].u0, (float)r[i].v0 - 0.5f * (float)r[i].step, &a) != 0 ||
-                ground(cam, (float)r[i].u1, (float)r[i].v1 + 0.5f * (float)r[i].step, &b) != 0 ||
+            float um = 0.5f * (float)(w.u0 + w.u1), vm = 0.5f * (float)(w.v0 + w.v1);
+            if (ground(cam, (float)w.u0, (float)w.v0 - 0.5f * (float)w.step, &a) != 0 ||
+                ground(cam, (float)w.u1, (float)w.v1 + 0.5f * (float)w.step, &b) != 0 ||
                 ground(cam, um, vm, &m) != 0)
                 continue;
             if (cb_vec2_dist(a, b) > p->max_run_m) {
                 if (img && t)
-                    n = along_points(p, cam, img, t, &r[i], li, pts, n, max);
+                    n = along_points(p, cam, img, t, &w, li, pts, n, max);
                 continue;
             }
-            n = add_point(p, pts, n, um, vm, m, li, 0, half_step_sigma(cam, m, (float)r[i].step));
+            n = add_point(p, pts, n, um, vm, m, li, 0, half_step_sigma(cam, m, (float)w.step));
         }
     }
     if (img && t) {
