@@ -365,7 +365,10 @@ static float side_score(const struct cb_goal_bar *bars, int n, int k, int left)
             continue; /* perspective: the nearer post of a goal seen from the side is up to ~3x wider */
         if (full && (ho > 2.0f * h || h > 2.0f * ho))
             continue;
-        if (fabsf(du) < 2.0f * w || fabsf(du) > 25.0f * w)
+        /* Apart (a gap of 3 px between the boxes: two pieces of one bar
+         * touch) and not too far; seen along the goal line the nearer post
+         * is wide and the other close beside it. */
+        if (fabsf(du) < 0.5f * (w + wo) + 3.0f || fabsf(du) < w || fabsf(du) > 25.0f * w)
             continue;
         if ((du > 0.0f) == (left != 0))
             return 1.0f;
@@ -504,14 +507,27 @@ static int side_of_t(struct cb_vec2 f, struct cb_vec2 at, struct cb_vec2 n)
     return cb_vec2_dot(cb_vec2_sub(at, f), l) > 0.0f;
 }
 
+/* Side (1 left, 0 right) of the post with foot f from the penalty area's
+ * L corner at `at` with bisector b (unit): 0.6 m into the field and 0.3 m
+ * outside the post, so 0.67 m from the foot (0.52..0.82), its bisector
+ * pointing back towards the foot (within 37 deg); the L lies on the
+ * bisector's right for the left post. -1 when the geometry does not fit. */
+static int side_of_l(struct cb_vec2 f, struct cb_vec2 at, struct cb_vec2 b)
+{
+    struct cb_vec2 v = cb_vec2_sub(at, f);
+    float d = cb_vec2_norm(v);
+    if (d < 0.52f || d > 0.82f || cb_vec2_dot(v, b) > -0.8f * d)
+        return -1;
+    return cb_vec2_cross(b, v) < 0.0f;
+}
+
 int cb_goal_side_from_lines(struct cb_vec2 foot, const struct cb_percepts *pc)
 {
     int votes[2] = {0, 0};
     for (int i = 0; i < pc->n_corners; i++) {
         const struct cb_corner_percept *c = &pc->corners[i];
-        if (c->type != CB_CORNER_T)
-            continue;
-        int s = side_of_t(foot, c->pos, cb_vec2_make(cosf(c->orientation), sinf(c->orientation)));
+        struct cb_vec2 dir = cb_vec2_make(cosf(c->orientation), sinf(c->orientation));
+        int s = c->type == CB_CORNER_T ? side_of_t(foot, c->pos, dir) : side_of_l(foot, c->pos, dir);
         if (s >= 0)
             votes[s]++;
     }
