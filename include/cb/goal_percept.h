@@ -160,6 +160,12 @@ int cb_goal_side_from_lines(struct cb_vec2 foot, const struct cb_percepts *pc);
 int cb_goal_detect_line_sides(const struct cb_goal_params *p, const struct cb_distance_params *dm,
                               const struct cb_camera *cam, struct cb_goal_result *res, struct cb_percepts *pc);
 
+/* Ground positions (robot frame, m) of the candidates in res that look like
+ * goal bars (fill * clear at least 0.5), side known or not, into feet (at
+ * most max). Returns how many. */
+int cb_goal_bar_feet(const struct cb_goal_params *p, const struct cb_distance_params *dm, const struct cb_camera *cam,
+                     const struct cb_goal_result *res, struct cb_vec2 *feet, int max);
+
 /* Distance (m, from the camera's ground point to the post's axis) and
  * robot-frame ground position of the post of bar b, combining the ground
  * projection, height and width models as above. Returns 0, or -1 when no

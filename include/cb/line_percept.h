@@ -120,9 +120,13 @@ int cb_line_points(const struct cb_line_params *p, const struct cb_scan *scan, c
                    const struct cb_image *img, const struct cb_colortable *t, struct cb_line_point *pts, int max);
 
 /* Lines, circle and corners from the scan (made on img with table t) into
- * out (n_lines, lines, circle_seen, circle, n_corners, corners). */
+ * out (n_lines, lines, circle_seen, circle, n_corners, corners).
+ * goal_feet[0..n_goal_feet) (robot frame, m; may be NULL when 0) are the
+ * ground positions of goal-colour bars seen in this frame: no centre circle
+ * is accepted within 2 m of one (the real one is 3.08 m from every post). */
 void cb_line_detect(const struct cb_line_params *p, const struct cb_scan *scan, const struct cb_camera *cam,
-                    const struct cb_image *img, const struct cb_colortable *t, struct cb_percepts *out);
+                    const struct cb_image *img, const struct cb_colortable *t, const struct cb_vec2 *goal_feet,
+                    int n_goal_feet, struct cb_percepts *out);
 
 /* The corner (L or T) formed by fits a and b, if any: returns 1 and writes
  * c, or 0 (angle or sanity checks failed). */

@@ -592,3 +592,17 @@ int cb_goal_detect_line_sides(const struct cb_goal_params *p, const struct cb_di
         }
     return added;
 }
+
+int cb_goal_bar_feet(const struct cb_goal_params *p, const struct cb_distance_params *dm, const struct cb_camera *cam,
+                     const struct cb_goal_result *res, struct cb_vec2 *feet, int max)
+{
+    int n = 0;
+    for (int g = 0; g < 2; g++)
+        for (int k = 0; k < res->n_bars[g] && n < max; k++) {
+            const struct cb_goal_bar *b = &res->bars[g][k];
+            float dist_cam;
+            if (b->fill * b->clear >= 0.5f && cb_goal_bar_locate(p, dm, cam, b, &dist_cam, &feet[n]) == 0)
+                n++;
+        }
+    return n;
+}

@@ -617,8 +617,20 @@ static int painted(const struct cb_camera *cam, const struct cb_image *img, cons
     return 0;
 }
 
+/* 1 when circle c's centre is within 2 m of one of the goal posts' feet:
+ * the centre circle's centre is 3.08 m from every post, so such a fit runs
+ * through the lines at a goal (its goal line, penalty lines, supports). */
+static int near_a_goal(const struct cb_circle *c, const struct cb_vec2 *goal_feet, int n_goal_feet)
+{
+    for (int i = 0; i < n_goal_feet; i++)
+        if (cb_vec2_dist(goal_feet[i], cb_vec2_make(c->cx, c->cy)) < 2.0f)
+            return 1;
+    return 0;
+}
+
 void cb_line_detect(const struct cb_line_params *p, const struct cb_scan *scan, const struct cb_camera *cam,
-                    const struct cb_image *img, const struct cb_colortable *t, struct cb_percepts *out)
+                    const struct cb_image *img, const struct cb_colortable *t, const struct cb_vec2 *goal_feet,
+                    int n_goal_feet, struct cb_percepts *out)
 {
     struct work w;
     struct cb_line_fit fits[CB_LINE_MAX_PIECES], lines[CB_LINE_MAX_PIECES];
@@ -719,7 +731,8 @@ void cb_line_detect(const struct cb_line_params *p, const struct cb_scan *scan, 
     }
     cs[n_cs] = nq;
     struct cb_circle circle;
-    if (fit_circle(p, q, nq, cs, n_cs, &circle) == 0 && (!img || !t || circle_painted(p, cam, img, t, &circle))) {
+    if (fit_circle(p, q, nq, cs, n_cs, &circle) == 0 && !near_a_goal(&circle, goal_feet, n_goal_feet) &&
+        (!img || !t || circle_painted(p, cam, img, t, &circle))) {
         out->circle_seen = 1;
         out->circle.centre = cb_vec2_make(circle.cx, circle.cy);
         out->circle.confidence = 1.0f - 0.5f * circle.rms / p->circle_rms_m;

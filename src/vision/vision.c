@@ -128,7 +128,9 @@ void cb_vision_step(struct cb_vision *v, const struct cb_vision_params *p, const
     out->n_balls = cb_ball_detect(&p->ball, &p->distance.model[CB_DIST_BALL_RADIUS], &v->scan, camera, image, &v->table, out->balls, CB_MAX_BALLS);
     out->n_posts = cb_goal_detect(&p->goal, &p->distance, &v->scan, camera, image, &v->table, &v->goals, out->posts,
                                   CB_MAX_POSTS);
-    cb_line_detect(&p->line, &v->scan, camera, image, &v->table, out);
+    struct cb_vec2 feet[2 * CB_GOAL_CANDIDATES];
+    int n_feet = cb_goal_bar_feet(&p->goal, &p->distance, camera, &v->goals, feet, 2 * CB_GOAL_CANDIDATES);
+    cb_line_detect(&p->line, &v->scan, camera, image, &v->table, feet, n_feet, out);
     cb_goal_detect_line_sides(&p->goal, &p->distance, camera, &v->goals, out);
     out->goal_target_known = cb_goal_target_detect(&p->target, &v->goals, v->opponent_goal_yellow, camera, image,
                                                    &v->table, &out->goal_target);
