@@ -228,9 +228,14 @@ static void posts(struct eval_landmarks *a, const struct render_frame *fr, struc
         struct eval_lm_count *k = &a->post[id];
         k->in_view++;
         k->found += found[id];
-        float ut, vt;
+        /* The crossbar cue: the top in the image and the bar 0.2 m beside
+         * it (towards the other post) too. */
+        float ut, vt, ub, vb;
+        struct cb_vec3 bar = cb_vec3_add(t->pos2, cb_vec3_scale(cb_vec3_sub(o ? o->pos2 : t->pos2, t->pos2), 0.2f / 1.4f));
         int top_in = cb_camera_project_point(cam, to_robot(pose, t->pos2), &ut, &vt) == 0 && ut >= 0.0f &&
-                     vt >= 2.0f && ut < (float)cam->width && vt < (float)cam->height;
+                     vt >= 2.0f && ut < (float)cam->width && vt < (float)cam->height &&
+                     cb_camera_project_point(cam, to_robot(pose, bar), &ub, &vb) == 0 && ub >= 0.0f && vb >= 0.0f &&
+                     ub < (float)cam->width && vb < (float)cam->height;
         int pen = penalty_t_in_view(fr, pose, cam, t);
         if (top_in || post_fair(cam, pose, o, t) || pen) {
             k->decidable++;
