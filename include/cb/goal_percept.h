@@ -91,6 +91,7 @@ struct cb_goal_params {
     float min_aspect;     /* height / width below which a bar not cut by the image is dropped */
     int min_width;        /* px at 320 px width, narrower bars are dropped (a post 7 m away is 5 px) */
     float min_confidence; /* percepts above it are reported */
+    float min_confidence_lines; /* fill * clear above which a bar whose side the lines tell is reported */
     float post_radius;    /* m */
     float sigma_px;       /* px, error of a measured size or edge */
     float sigma_angle;    /* rad, error of the camera matrix's angles */

@@ -14,6 +14,7 @@ void cb_goal_default_params(struct cb_goal_params *p)
     p->min_aspect = 1.5f;
     p->min_width = 3;
     p->min_confidence = 0.7f;
+    p->min_confidence_lines = 0.5f;
     p->post_radius = 0.05f;
     p->sigma_px = 1.0f;
     p->sigma_angle = 0.0175f;
@@ -578,7 +579,7 @@ int cb_goal_detect_line_sides(const struct cb_goal_params *p, const struct cb_di
             const struct cb_goal_bar *b = &res->bars[g][k];
             float c = b->fill * b->clear, dist_cam;
             struct cb_vec2 pos;
-            if (res->reported[g][k] || !b->foot_visible || c <= p->min_confidence || pc->n_posts >= CB_MAX_POSTS)
+            if (res->reported[g][k] || !b->foot_visible || c <= p->min_confidence_lines || pc->n_posts >= CB_MAX_POSTS)
                 continue;
             if (cb_goal_bar_locate(p, dm, cam, b, &dist_cam, &pos) != 0)
                 continue;

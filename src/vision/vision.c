@@ -27,6 +27,7 @@ static const struct cb_param_desc vision_params[] = {
     CB_PARAM_F(struct cb_vision_params, "goal", "min_aspect", goal.min_aspect, 0.0, 20.0),
     CB_PARAM_I(struct cb_vision_params, "goal", "min_width", goal.min_width, 1, 100),
     CB_PARAM_F(struct cb_vision_params, "goal", "min_confidence", goal.min_confidence, 0.0, 1.0),
+    CB_PARAM_F(struct cb_vision_params, "goal", "min_confidence_lines", goal.min_confidence_lines, 0.0, 1.0),
     CB_PARAM_F(struct cb_vision_params, "goal", "post_radius", goal.post_radius, 0.0, 0.5),
     CB_PARAM_F(struct cb_vision_params, "goal", "sigma_px", goal.sigma_px, 0.01, 10.0),
     CB_PARAM_F(struct cb_vision_params, "goal", "sigma_angle", goal.sigma_angle, 0.0001, 0.5),
