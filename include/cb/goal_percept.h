@@ -36,8 +36,12 @@
  *             (widths within a factor of 3, heights of 2 when both are whole,
  *             a whole other bar at least 0.3 of this one's height; itself
  *             with fill above 0.7 and clear above 0.5) lying
- *             2..25 bar widths to the side: to the right gives evidence 1
- *             for "left", to the left for "right".
+ *             2..25 bar widths to the side (a gap of 3 px between their
+ *             boxes and at least one width: seen along the goal line the
+ *             posts stand close), and, when both are located on the ground,
+ *             0.7..2.5 m from it (the goal is 1.4 m wide: a robot's leg
+ *             taken for the goal colour is not): to the right gives
+ *             evidence 1 for "left", to the left for "right".
  * A side's score is the larger of its two cues; the side's confidence is
  * score (1 - other side's score), so contradicting cues cancel. A bar with
  * neither cue (a lone post whose top is out of the image) gets no side and
@@ -112,6 +116,8 @@ struct cb_goal_bar {
     float corners[4][2];      /* px, (u, v) of the box: top-left, top-right, bottom-right, bottom-left */
     float fill, clear;        /* confidence-square ratios */
     float xbar_left, xbar_right; /* goal-colour ratio beside the top (crossbar squares); -1 unknown */
+    int located;              /* 1: pos holds the bar's ground position (cb_goal_detect) */
+    struct cb_vec2 pos;       /* m, robot frame, the post's axis on the ground */
 };
 
 /* The goal perceptor's result per colour (0 blue, 1 yellow). */

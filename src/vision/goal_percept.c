@@ -371,6 +371,11 @@ static float side_score(const struct cb_goal_bar *bars, int n, int k, int left)
          * is wide and the other close beside it. */
         if (fabsf(du) < 0.5f * (w + wo) + 3.0f || fabsf(du) < w || fabsf(du) > 25.0f * w)
             continue;
+        if (b->located && o->located) {
+            float gap = cb_vec2_dist(b->pos, o->pos);
+            if (gap < 0.7f || gap > 2.5f)
+                continue; /* not the goal's other post on the ground */
+        }
         if ((du > 0.0f) == (left != 0))
             return 1.0f;
     }
@@ -467,6 +472,10 @@ int cb_goal_detect(const struct cb_goal_params *p, const struct cb_distance_para
         struct cb_goal_bar *bars = res->bars[g];
         int n = res->n_bars[g] = cb_goal_bar_candidates(p, scan, cam, image, t, cls, bars);
         int taken = -1;
+        for (int k = 0; k < n; k++) {
+            float dist_cam;
+            bars[k].located = cb_goal_bar_locate(p, dm, cam, &bars[k], &dist_cam, &bars[k].pos) == 0;
+        }
         /* The two goal-bar perceptors of this colour: left, then right. */
         for (int left = 1; left >= 0; left--) {
             int best = -1;
