@@ -146,9 +146,9 @@ static int row_point(const struct cb_line_params *p, const struct cb_camera *cam
 }
 
 /* Image rows every row_spacing px from the bottom up to where the ground is
- * max_dist_m away (at the centre column), stepped every 4th pixel (a line
- * near enough to need the rows is wider than that; every 2nd cost 40,000
- * instructions a frame more for the same figures): lines
+ * max_dist_m away (at the centre column), stepped every 4th pixel (a
+ * 5 cm line within 3.5 m is about 4 px wide or more; every 2nd pixel cost
+ * 40,000 instructions a frame more for the same figures): lines
  * running away from the robot look upright in the image and fall between
  * the scanlines, which run down the image; the rows cross them. Their
  * points are numbered after the scanlines' (line = CB_LINE_ROW_BASE +
