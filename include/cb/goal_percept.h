@@ -44,8 +44,14 @@
  *             evidence 1 for "left", to the left for "right".
  * A side's score is the larger of its two cues; the side's confidence is
  * score (1 - other side's score), so contradicting cues cancel. A bar with
- * neither cue (a lone post whose top is out of the image) gets no side and
- * is not reported: its identity would be a guess.
+ * neither cue (a lone post whose top is out of the image) gets no side
+ * here; after line perception cb_goal_detect_line_sides asks the field
+ * lines (cb_goal_side_from_lines: the penalty area beside the post) and
+ * reports it when they answer and its fill * clear is above
+ * min_confidence_lines (0.5: the lines' geometry is a much stronger check
+ * than a colour square, and a post near the image's edge often fills its
+ * squares at 0.5-0.7). Otherwise it is not reported: its identity would be
+ * a guess.
  * Confidence = fill * clear * side confidence; percepts above
  * min_confidence are reported: 0.7, not the report's 0.5, since at 0.5
  * about 4 % of the sky-blue posts reported were robots' grey bodies that
