@@ -36,12 +36,22 @@
  *             (widths within a factor of 3, heights of 2 when both are whole,
  *             a whole other bar at least 0.3 of this one's height; itself
  *             with fill above 0.7 and clear above 0.5) lying
- *             2..25 bar widths to the side: to the right gives evidence 1
- *             for "left", to the left for "right".
+ *             2..25 bar widths to the side (a gap of 3 px between their
+ *             boxes and at least one width: seen along the goal line the
+ *             posts stand close), and, when both are located on the ground,
+ *             0.7..2.5 m from it (the goal is 1.4 m wide: a robot's leg
+ *             taken for the goal colour is not): to the right gives
+ *             evidence 1 for "left", to the left for "right".
  * A side's score is the larger of its two cues; the side's confidence is
  * score (1 - other side's score), so contradicting cues cancel. A bar with
- * neither cue (a lone post whose top is out of the image) gets no side and
- * is not reported: its identity would be a guess.
+ * neither cue (a lone post whose top is out of the image) gets no side
+ * here; after line perception cb_goal_detect_line_sides asks the field
+ * lines (cb_goal_side_from_lines: the penalty area beside the post) and
+ * reports it when they answer and its fill * clear is above
+ * min_confidence_lines (0.5: the lines' geometry is a much stronger check
+ * than a colour square, and a post near the image's edge often fills its
+ * squares at 0.5-0.7). Otherwise it is not reported: its identity would be
+ * a guess.
  * Confidence = fill * clear * side confidence; percepts above
  * min_confidence are reported: 0.7, not the report's 0.5, since at 0.5
  * about 4 % of the sky-blue posts reported were robots' grey bodies that
@@ -91,6 +101,7 @@ struct cb_goal_params {
     float min_aspect;     /* height / width below which a bar not cut by the image is dropped */
     int min_width;        /* px at 320 px width, narrower bars are dropped (a post 7 m away is 5 px) */
     float min_confidence; /* percepts above it are reported */
+    float min_confidence_lines; /* fill * clear above which a bar whose side the lines tell is reported */
     float post_radius;    /* m */
     float sigma_px;       /* px, error of a measured size or edge */
     float sigma_angle;    /* rad, error of the camera matrix's angles */
@@ -111,12 +122,16 @@ struct cb_goal_bar {
     float corners[4][2];      /* px, (u, v) of the box: top-left, top-right, bottom-right, bottom-left */
     float fill, clear;        /* confidence-square ratios */
     float xbar_left, xbar_right; /* goal-colour ratio beside the top (crossbar squares); -1 unknown */
+    int located;              /* 1: pos holds the bar's ground position (cb_goal_detect) */
+    struct cb_vec2 pos;       /* m, robot frame, the post's axis on the ground */
 };
 
 /* The goal perceptor's result per colour (0 blue, 1 yellow). */
 struct cb_goal_result {
     struct cb_goal_bar bars[2][CB_GOAL_CANDIDATES];
     int n_bars[2];
+    int reported[2][CB_GOAL_CANDIDATES]; /* 1: the candidate became a post percept */
+    int side_reported[2][2];             /* [colour][left]: that post was reported */
 };
 
 /* Writes the default goal parameters into p. */
@@ -140,6 +155,29 @@ float cb_goal_side_confidence(const struct cb_goal_bar *bars, int n, int k, int 
 int cb_goal_detect(const struct cb_goal_params *p, const struct cb_distance_params *dm, const struct cb_scan *scan,
                    const struct cb_camera *cam, const struct cb_image *image, const struct cb_colortable *t,
                    struct cb_goal_result *res, struct cb_post_percept *out, int max);
+
+/* Side of a post from the field lines when the image has no crossbar or
+ * other post to tell it: the penalty area's side line meets the goal line
+ * 0.3 m outside each post, so a T corner percept, or a line segment that
+ * starts 0.15..0.5 m beside the post's foot `foot` (robot frame, m) and runs
+ * from there into the field (square to a seen goal line through the foot),
+ * lies on the post's outer side: left of it (facing the goal) for the left
+ * post. Returns 1 left, 0 right, -1 when the percepts pc hold no such cue or
+ * the cues disagree. */
+int cb_goal_side_from_lines(struct cb_vec2 foot, const struct cb_percepts *pc);
+
+/* After line perception: the candidates in res that look like posts
+ * (fill * clear above min_confidence) with the foot in the image but no
+ * side from the goal-bar perceptors get it from cb_goal_side_from_lines
+ * and are appended to pc->posts (one per identity). Returns how many. */
+int cb_goal_detect_line_sides(const struct cb_goal_params *p, const struct cb_distance_params *dm,
+                              const struct cb_camera *cam, struct cb_goal_result *res, struct cb_percepts *pc);
+
+/* Ground positions (robot frame, m) of the candidates in res that look like
+ * goal bars (fill * clear at least 0.5), side known or not, into feet (at
+ * most max). Returns how many. */
+int cb_goal_bar_feet(const struct cb_goal_params *p, const struct cb_distance_params *dm, const struct cb_camera *cam,
+                     const struct cb_goal_result *res, struct cb_vec2 *feet, int max);
 
 /* Distance (m, from the camera's ground point to the post's axis) and
  * robot-frame ground position of the post of bar b, combining the ground

@@ -56,6 +56,112 @@ static int post_column(const struct cb_camera *cam, struct cb_vec3 foot, struct 
     return 0;
 }
 
+/* What a fair detector could see of a true post: its axis projected at 48
+ * heights, each stretch of rows clipped to the image and its width clipped
+ * to the image's columns. Fills the unoccluded in-image area (px), the
+ * in-image rows, and the smallest fraction of the post's width inside the
+ * image. Returns -1 when the post is not in front of the camera. */
+struct post_view {
+    float area, rows, width_frac, half, half_max; /* px^2, px, 0..1, px at the foot, px widest */
+};
+
+static int post_view(const struct cb_camera *cam, struct cb_vec3 foot, struct cb_vec3 top, struct post_view *pv)
+{
+    enum { N = 48 };
+    float W = (float)cam->width, H = (float)cam->height, pu = 0.0f, pvv = 0.0f, ph = 0.0f;
+    memset(pv, 0, sizeof *pv);
+    pv->width_frac = 1.0f;
+    for (int i = 0; i <= N; i++) {
+        struct cb_vec3 p = cb_vec3_add(foot, cb_vec3_scale(cb_vec3_sub(top, foot), (float)i / (float)N));
+        float u, v;
+        if (cb_camera_project_point(cam, p, &u, &v) != 0)
+            return -1;
+        struct cb_vec3 d = cb_vec3_sub(p, cam->camera_to_robot.trans);
+        float half = cam->focal_px * cb_field_2008.post_radius / fmaxf(cb_vec3_norm(d), 0.05f);
+        if (i == 0)
+            pv->half = half;
+        pv->half_max = fmaxf(pv->half_max, half);
+        if (i > 0) {
+            float va = fminf(pvv, v), vb = fmaxf(pvv, v);
+            float rows = fminf(vb, H) - fmaxf(va, 0.0f);
+            float hm = 0.5f * (half + ph), um = 0.5f * (u + pu);
+            float w = fminf(um + hm, W) - fmaxf(um - hm, 0.0f);
+            if (rows > 0.0f && w > 0.0f) {
+                pv->area += rows * w;
+                pv->rows += rows;
+                pv->width_frac = fminf(pv->width_frac, w / (2.0f * hm));
+            }
+        }
+        pu = u, pvv = v, ph = half;
+    }
+    return 0;
+}
+
+/* The truth rule for a post "in view" (what recall counts): at least
+ * POST_MIN_PIXELS unoccluded pixels; at least half of its unoccluded
+ * in-image area really visible (not hidden behind a robot or the other
+ * post); at least 2/3 of its width inside the image (not a sliver at the
+ * side); at least 3 widths of rows inside the image (not a stub at the top
+ * or bottom edge); and not touching the other post of its goal in the
+ * image when that one is nearer (the two then make one blob of the goal
+ * colour). */
+static int post_fair(const struct cb_camera *cam, struct cb_pose2d pose, const struct render_object *t,
+                     const struct render_object *other)
+{
+    struct post_view pv, po;
+    if (!t || t->pixels < POST_MIN_PIXELS || post_view(cam, to_robot(pose, t->pos), to_robot(pose, t->pos2), &pv) != 0)
+        return 0;
+    if ((float)t->pixels < 0.5f * pv.area || pv.width_frac < 0.67f || pv.rows < 6.0f * pv.half)
+        return 0;
+    if (other && other->pixels > 0 && other->dist < t->dist &&
+        post_view(cam, to_robot(pose, other->pos), to_robot(pose, other->pos2), &po) == 0) {
+        for (float z = 0.0f; z <= 1.0f; z += 0.25f) {
+            float v = 0.0f, ua, ha, ub, hb;
+            struct cb_vec3 p = to_robot(pose, cb_vec3_add(t->pos, cb_vec3_scale(cb_vec3_sub(t->pos2, t->pos), z)));
+            float pu;
+            if (cb_camera_project_point(cam, p, &pu, &v) != 0)
+                continue;
+            if (post_column(cam, to_robot(pose, t->pos), to_robot(pose, t->pos2), v, &ua, &ha) != 0 ||
+                post_column(cam, to_robot(pose, other->pos), to_robot(pose, other->pos2), v, &ub, &hb) != 0)
+                continue;
+            if (v >= 0.0f && v < (float)cam->height && fabsf(ua - ub) < ha + po.half_max + 2.0f)
+                return 0;
+        }
+    }
+    return 1;
+}
+
+/* 1 when the penalty area's T on the goal line beside true post t (0.3 m
+ * outside it) is in the image unoccluded, with 0.3 m of its stem into the
+ * field in the image too: the cue that tells a post's side from the lines. */
+static int penalty_t_in_view(const struct render_frame *fr, struct cb_pose2d pose, const struct cb_camera *cam,
+                             const struct render_object *t)
+{
+    float hw = 0.5f * cb_field_2008.penalty_width;
+    for (int i = 0; i < fr->n_objects; i++) {
+        const struct render_object *c = &fr->objects[i];
+        if (c->type != RENDER_OBJ_CORNER_T || !c->visible || fabsf(c->pos.x - t->pos.x) > 0.01f ||
+            fabsf(c->pos.y - (t->pos.y > 0.0f ? hw : -hw)) > 0.01f)
+            continue;
+        float u, v, sx = c->pos.x > 0.0f ? -1.0f : 1.0f;
+        struct cb_vec3 s = cb_vec3_make(c->pos.x + 0.3f * sx, c->pos.y, 0.0f);
+        return cb_camera_project_point(cam, to_robot(pose, s), &u, &v) == 0 && u >= 0.0f && v >= 0.0f &&
+               u < (float)cam->width && v < (float)cam->height;
+    }
+    return 0;
+}
+
+/* 1 when the viewer stands behind goal `goal`'s line (0 blue at -x, 1
+ * yellow at +x; the carpet reaches 0.2 m past it): the image then shows
+ * that goal from behind, mirrored, and "left as seen facing the goal from
+ * the field" is no property of the image. Its posts count neither as truth
+ * nor as percepts (post_behind counts the percepts left out). */
+static int behind_goal_line(struct cb_pose2d pose, int goal)
+{
+    float gx = 0.5f * cb_field_2008.length;
+    return goal ? pose.x > gx : pose.x < -gx;
+}
+
 static void posts(struct eval_landmarks *a, const struct render_frame *fr, struct cb_pose2d pose,
                   const struct cb_camera *cam, const struct cb_percepts *pc)
 {
@@ -72,6 +178,12 @@ static void posts(struct eval_landmarks *a, const struct render_frame *fr, struc
         k->percepts++;
         float uc = 0.5f * (float)(p->u0 + p->u1), vc = 0.5f * (float)(p->v0 + p->v1);
         int goal = p->id / 2, match = -1;
+        float best = 1e9f;
+        if (behind_goal_line(pose, goal)) {
+            k->percepts--;
+            a->post_behind++;
+            continue;
+        }
         for (int side = 0; side < 2; side++) {
             const struct render_object *t = truth[goal * 2 + side];
             float u, half;
@@ -79,8 +191,11 @@ static void posts(struct eval_landmarks *a, const struct render_frame *fr, struc
                 continue;
             if (post_column(cam, to_robot(pose, t->pos), to_robot(pose, t->pos2), vc, &u, &half) != 0)
                 continue;
-            if (fabsf(uc - u) <= half + 3.0f)
-                match = goal * 2 + side;
+            /* Seen along the goal line both posts share a column: the one
+             * at the percept's distance. */
+            float e = fabsf(p->dist - t->dist);
+            if (fabsf(uc - u) <= half + 3.0f && e < best)
+                match = goal * 2 + side, best = e;
         }
         if (match < 0) {
             if (getenv("EVAL_DEBUG"))
@@ -90,6 +205,9 @@ static void posts(struct eval_landmarks *a, const struct render_frame *fr, struc
         }
         a->post_matched++;
         if (match != p->id) {
+            if (getenv("EVAL_DEBUG"))
+                fprintf(stderr, "debug: frame %u post percept id=%d wrong side conf=%.2f foot=%d pose=%.2f,%.2f,%.2f\n",
+                        pc->frame, p->id, p->confidence, p->foot_visible, pose.x, pose.y, pose.theta);
             a->post_wrong_side++;
             continue;
         }
@@ -102,7 +220,7 @@ static void posts(struct eval_landmarks *a, const struct render_frame *fr, struc
     }
     for (int id = 0; id < CB_POST_ID_NUM; id++) {
         const struct render_object *t = truth[id], *o = truth[id ^ 1];
-        if (!t || t->pixels < POST_MIN_PIXELS)
+        if (behind_goal_line(pose, id / 2) || !post_fair(cam, pose, t, o))
             continue;
         struct cb_vec3 r = to_robot(pose, t->pos);
         if (sqrtf(r.x * r.x + r.y * r.y) > POST_RANGE)
@@ -110,16 +228,23 @@ static void posts(struct eval_landmarks *a, const struct render_frame *fr, struc
         struct eval_lm_count *k = &a->post[id];
         k->in_view++;
         k->found += found[id];
-        float ut, vt;
+        /* The crossbar cue: the top in the image and the bar 0.2 m beside
+         * it (towards the other post) too. */
+        float ut, vt, ub, vb;
+        struct cb_vec3 bar = cb_vec3_add(t->pos2, cb_vec3_scale(cb_vec3_sub(o ? o->pos2 : t->pos2, t->pos2), 0.2f / 1.4f));
         int top_in = cb_camera_project_point(cam, to_robot(pose, t->pos2), &ut, &vt) == 0 && ut >= 0.0f &&
-                     vt >= 0.0f && ut < (float)cam->width && vt < (float)cam->height;
-        if (top_in || (o && o->pixels >= POST_MIN_PIXELS)) {
+                     vt >= 2.0f && ut < (float)cam->width && vt < (float)cam->height &&
+                     cb_camera_project_point(cam, to_robot(pose, bar), &ub, &vb) == 0 && ub >= 0.0f && vb >= 0.0f &&
+                     ub < (float)cam->width && vb < (float)cam->height;
+        int pen = penalty_t_in_view(fr, pose, cam, t);
+        if (top_in || post_fair(cam, pose, o, t) || pen) {
             k->decidable++;
             if (getenv("EVAL_DEBUG") && !found[id])
-                fprintf(stderr, "debug: frame %u post %d missed: pixels=%d dist=%.2f u=%.1f v=%.1f top_in=%d\n",
-                        pc->frame, id, t->pixels, sqrtf(r.x * r.x + r.y * r.y), t->u, t->v, top_in);
+                fprintf(stderr, "debug: frame %u post %d missed: pixels=%d dist=%.2f u=%.1f v=%.1f top_in=%d pen=%d\n",
+                        pc->frame, id, t->pixels, sqrtf(r.x * r.x + r.y * r.y), t->u, t->v, top_in, pen);
             k->decidable_found += found[id];
-        }
+        } else if (getenv("EVAL_DEBUG") && found[id])
+            fprintf(stderr, "debug: frame %u post %d found though undecidable\n", pc->frame, id);
     }
 }
 
@@ -183,8 +308,49 @@ static void lines(struct eval_landmarks *a, const struct render_frame *fr, struc
     }
 }
 
+#define CORNER_ARM_M 0.2f /* m along each arm that must be in view */
+
+/* 1 when the point 0.2 m along every arm of the true corner at c (world)
+ * shows white in the truth classes within 1 px, inside the image: a fair
+ * detector needs a piece of each line near the corner, and a corner whose
+ * arm is out of the image or behind a robot has lost its shape (an L with
+ * one arm is a line's end, a T without its stem a line). */
+static int corner_arms_seen(const struct render_frame *fr, struct cb_pose2d pose, const struct cb_camera *cam,
+                            struct cb_vec3 c)
+{
+    const struct cb_field *f = &cb_field_2008;
+    struct cb_vec2 x = cb_vec2_make(c.x, c.y);
+    int arms = 0;
+    for (int i = 0; i < f->n_lines; i++) {
+        struct cb_vec2 a = cb_vec2_make(f->lines[i].a.x, f->lines[i].a.y), b = cb_vec2_make(f->lines[i].b.x, f->lines[i].b.y);
+        struct cb_vec2 d = cb_vec2_sub(b, a);
+        float len = cb_vec2_norm(d), s = cb_vec2_dot(cb_vec2_sub(x, a), d) / fmaxf(len, 1e-6f);
+        if (len < 1e-3f || fabsf(cb_vec2_cross(d, cb_vec2_sub(x, a))) / len > 0.01f || s < -0.01f || s > len + 0.01f)
+            continue;
+        for (int end = 0; end < 2; end++) {
+            float room = end ? len - s : s;
+            if (room < CORNER_ARM_M)
+                continue;
+            struct cb_vec2 q = cb_vec2_add(x, cb_vec2_scale(d, (end ? 1.0f : -1.0f) * CORNER_ARM_M / len));
+            float u, v;
+            if (cb_camera_project_point(cam, to_robot(pose, cb_vec3_make(q.x, q.y, 0.0f)), &u, &v) != 0)
+                return 0;
+            int iu = (int)lrintf(u), iv = (int)lrintf(v), white = 0;
+            if (iu < 1 || iv < 1 || iu >= fr->width - 1 || iv >= fr->height - 1)
+                return 0;
+            for (int dv = -1; dv <= 1; dv++)
+                for (int du = -1; du <= 1; du++)
+                    white |= fr->classes[(iv + dv) * fr->width + iu + du] == CB_COLOR_WHITE;
+            if (!white)
+                return 0;
+            arms++;
+        }
+    }
+    return arms >= 2;
+}
+
 static void circle_corners(struct eval_landmarks *a, const struct render_frame *fr, struct cb_pose2d pose,
-                           const struct cb_percepts *pc)
+                           const struct cb_camera *cam, const struct cb_percepts *pc)
 {
     for (int k = 0; k < fr->n_objects; k++) {
         const struct render_object *o = &fr->objects[k];
@@ -204,6 +370,8 @@ static void circle_corners(struct eval_landmarks *a, const struct render_frame *
                         wrap_deg(cb_vec2_angle(pc->circle.centre) - cb_vec2_angle(t)));
         }
         if (o->pixels >= 8 && td <= LM_RANGE) {
+            if (getenv("EVAL_DEBUG") && !match)
+                fprintf(stderr, "debug: frame %u circle missed: samples=%d dist=%.2f\n", pc->frame, o->pixels, td);
             a->circle.in_view++;
             a->circle.found += match;
         }
@@ -247,12 +415,30 @@ static void circle_corners(struct eval_landmarks *a, const struct render_frame *
         const struct render_object *o = &fr->objects[j];
         if ((o->type != RENDER_OBJ_CORNER_L && o->type != RENDER_OBJ_CORNER_T) || !o->visible)
             continue;
+        if (!corner_arms_seen(fr, pose, cam, o->pos))
+            continue;
         if (cb_vec2_norm(xy(to_robot(pose, o->pos))) > LM_RANGE)
             continue;
         struct eval_lm_count *k = &a->corner[o->type == RENDER_OBJ_CORNER_T];
-        if (getenv("EVAL_DEBUG") && !found[j])
-            fprintf(stderr, "debug: frame %u corner type=%d missed at u=%.0f v=%.0f dist=%.2f\n", pc->frame,
-                    o->type == RENDER_OBJ_CORNER_T, o->u, o->v, o->dist);
+        if (getenv("EVAL_DEBUG") && !found[j]) {
+            /* Which stage lost it: lines through the corner seen (within
+             * 0.1 m of it, their nearest point within 0.25 m), directions. */
+            struct cb_vec2 t = xy(to_robot(pose, o->pos));
+            int near_lines = 0;
+            float dirs[4] = {0};
+            for (int i = 0; i < pc->n_lines; i++) {
+                struct cb_vec2 p0 = pc->lines[i].p0, p1 = pc->lines[i].p1, d = cb_vec2_sub(p1, p0);
+                float len = cb_vec2_norm(d);
+                if (len < 1e-3f)
+                    continue;
+                float s = cb_vec2_dot(cb_vec2_sub(t, p0), d) / len, off = fabsf(cb_vec2_cross(d, cb_vec2_sub(t, p0))) / len;
+                float gap = s < 0.0f ? -s : (s > len ? s - len : 0.0f);
+                if (off < 0.1f && gap < 0.25f && near_lines < 4)
+                    dirs[near_lines++] = atan2f(d.y, d.x) * 57.3f;
+            }
+            fprintf(stderr, "debug: frame %u corner type=%d missed at u=%.0f v=%.0f dist=%.2f circle=%d lines_near=%d dirs=%.0f,%.0f,%.0f\n",
+                    pc->frame, o->type == RENDER_OBJ_CORNER_T, o->u, o->v, o->dist, pc->circle_seen, near_lines, dirs[0], dirs[1], dirs[2]);
+        }
         k->in_view++;
         k->found += found[j];
     }
@@ -345,7 +531,7 @@ void eval_landmarks_frame(struct eval_landmarks *a, const struct render_frame *f
         return;
     posts(a, fr, pose, cam, pc);
     lines(a, fr, pose, pc);
-    circle_corners(a, fr, pose, pc);
+    circle_corners(a, fr, pose, cam, pc);
     goal_target(a, fr, pose, cam, pc);
 }
 
@@ -403,8 +589,9 @@ void eval_landmarks_print(struct eval_landmarks *a)
     printf("vision: object=line percepts=%d true=%d in_view=%d precision=%.4f recall_3m=%.4f angle_deg_med=%.3f\n",
            a->line.percepts, a->line.tp, a->line.in_view, a->line.percepts ? ratio(a->line.tp, a->line.percepts) : 1.0,
            ratio(a->line.found, a->line.in_view), median(a->line_angle_err, a->line_angle_n));
-    printf("vision: object=post matched=%d identity_error=%.4f dist_rel_med=%.4f bearing_deg_med=%.3f\n",
-           a->post_matched, ratio(a->post_wrong_side, a->post_matched), median(all.dist_err, all.n_err),
+    printf("vision: object=post matched=%d behind_goal_line=%d identity_error=%.4f dist_rel_med=%.4f "
+           "bearing_deg_med=%.3f\n",
+           a->post_matched, a->post_behind, ratio(a->post_wrong_side, a->post_matched), median(all.dist_err, all.n_err),
            median(all.bear_err, all.n_err));
 }
 

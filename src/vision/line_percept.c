@@ -1,6 +1,9 @@
 #include "cb/line_percept.h"
 
 #include <math.h>
+#ifdef CB_LINE_DEBUG
+#include <stdio.h>
+#endif
 #include <string.h>
 
 #include "cb/ball_percept.h"
@@ -16,10 +19,11 @@ void cb_line_default_params(struct cb_line_params *p)
     p->link_m = 0.35f;
     p->split_m = 0.04f;
     p->min_points = 4;
+    p->row_spacing = 8;
     p->merge_deg = 10.0f;
     p->circle_radius = 0.65f;
     p->circle_tol = 0.15f;
-    p->circle_rms_m = 0.02f;
+    p->circle_rms_m = 0.025f;
     p->circle_min_arc = 1.0f;
     p->corner_tol_deg = 20.0f;
     p->corner_gap_m = 0.25f;
@@ -118,6 +122,83 @@ static int along_points(const struct cb_line_params *p, const struct cb_camera *
     return n;
 }
 
+/* 1 when run r is a single unclassified sample. */
+static int one_none(const struct cb_scan_run *r)
+{
+    return r->cls == CB_COLOR_NONE && r->v0 == r->v1 && r->u0 == r->u1;
+}
+
+/* A green, white, green triple ending at sample u on row v (white from wa
+ * to wb, samples `step` apart): its middle is a point when the white is
+ * at most max_run_m long on the ground. */
+static int row_point(const struct cb_line_params *p, const struct cb_camera *cam, int wa, int wb, int v, int step,
+                     int line, struct cb_line_point *pts, int n)
+{
+    struct cb_vec2 a, b, m;
+    float um = 0.5f * (float)(wa + wb);
+    if (ground(cam, (float)wa - 0.5f * (float)step, (float)v, &a) != 0 ||
+        ground(cam, (float)wb + 0.5f * (float)step, (float)v, &b) != 0 || ground(cam, um, (float)v, &m) != 0 ||
+        cb_vec2_dist(a, b) > p->max_run_m)
+        return n;
+    /* Sampling error across the row: half a step at that range. */
+    float d = cb_vec2_dist(m, cb_vec2_make(cam->camera_to_robot.trans.x, cam->camera_to_robot.trans.y));
+    return add_point(p, pts, n, um, (float)v, m, line, 0, d * 0.5f * (float)step / cam->focal_px);
+}
+
+/* Image rows every row_spacing px from the bottom up to where the ground is
+ * max_dist_m away (at the centre column), stepped every 4th pixel (a
+ * 5 cm line within 3.5 m is about 4 px wide or more; every 2nd pixel cost
+ * 40,000 instructions a frame more for the same figures): lines
+ * running away from the robot look upright in the image and fall between
+ * the scanlines, which run down the image; the rows cross them. Their
+ * points are numbered after the scanlines' (line = CB_LINE_ROW_BASE +
+ * row * reach / 2) so that a row's points link to the next two rows'. */
+static int row_points(const struct cb_line_params *p, const struct cb_camera *cam, const struct cb_image *img,
+                      const struct cb_colortable *t, int reach, struct cb_line_point *pts, int n, int max)
+{
+    int spacing = p->row_spacing * img->width / 320, step = img->width >= 640 ? 8 : 4, row = 0;
+    if (p->row_spacing <= 0 || spacing < 1)
+        return n;
+    for (int v = img->height - 1 - spacing / 2; v >= 0 && n < max; v -= spacing, row++) {
+        struct cb_vec2 c;
+        if (ground(cam, 0.5f * (float)img->width, (float)v, &c) != 0 || cb_vec2_norm(c) > p->max_dist_m)
+            break;
+        int line = CB_LINE_ROW_BASE + row * (reach / 2 > 0 ? reach / 2 : 1);
+        int prev_cls = -1, cls = -1, run0 = 0, wa = -1, wb = -1, white_after_green = 0, pending = -1;
+        for (int u = 0; u < img->width && n < max; u += step) {
+            int k = cb_scan_classify_pixel(t, img, u, v);
+            /* A single unclassified sample inside a run is noise: held
+             * back, and dropped when the next sample is classified. */
+            if (k == CB_COLOR_NONE && pending < 0 && cls != CB_COLOR_NONE) {
+                pending = u;
+                continue;
+            }
+            if (k == CB_COLOR_NONE && pending >= 0)
+                u = pending; /* two in a row: a real run, from the first */
+            pending = -1;
+            if (k == cls)
+                continue;
+            /* The run of cls [run0, u - step] ends here. */
+            if (cls == CB_COLOR_WHITE) {
+                white_after_green = prev_cls == CB_COLOR_GREEN;
+                wa = run0, wb = u - step;
+            } else if (cls == CB_COLOR_GREEN && white_after_green && wa >= 0) {
+                n = row_point(p, cam, wa, wb, v, step, line, pts, n);
+                white_after_green = 0;
+            }
+            if (cls == CB_COLOR_GREEN && k == CB_COLOR_WHITE)
+                prev_cls = CB_COLOR_GREEN;
+            else if (cls != CB_COLOR_WHITE)
+                prev_cls = cls;
+            cls = k;
+            run0 = u;
+        }
+        if (cls == CB_COLOR_GREEN && white_after_green && wa >= 0 && n < max)
+            n = row_point(p, cam, wa, wb, v, step, line, pts, n);
+    }
+    return n;
+}
+
 int cb_line_points(const struct cb_line_params *p, const struct cb_scan *scan, const struct cb_camera *cam,
                    const struct cb_image *img, const struct cb_colortable *t, struct cb_line_point *pts, int max)
 {
@@ -126,21 +207,46 @@ int cb_line_points(const struct cb_line_params *p, const struct cb_scan *scan, c
         const struct cb_scanline *ln = &scan->lines[li];
         const struct cb_scan_run *r = &scan->runs[ln->first_run];
         for (int i = 1; i + 1 < ln->n_runs && n < max; i++) {
-            if (r[i].cls != CB_COLOR_WHITE || r[i - 1].cls != CB_COLOR_GREEN || r[i + 1].cls != CB_COLOR_GREEN)
+            /* The white may be broken by single unclassified samples
+             * (noise, the blend at a line's edge): white, one none, white
+             * is one white stretch i..j, and one none may stand between
+             * it and the green on either side. */
+            int lo = i - 1, j = i, hi;
+            if (r[i].cls != CB_COLOR_WHITE)
                 continue;
+            if (one_none(&r[lo]) && lo > 0)
+                lo--;
+            if (r[lo].cls != CB_COLOR_GREEN)
+                continue;
+            while (j + 2 < ln->n_runs && one_none(&r[j + 1]) && r[j + 2].cls == CB_COLOR_WHITE)
+                j += 2;
+            hi = j + 1;
+            if (hi + 1 < ln->n_runs && one_none(&r[hi]))
+                hi++;
+            if (hi >= ln->n_runs || r[hi].cls != CB_COLOR_GREEN)
+                continue;
+            struct cb_scan_run w = r[i];
+            w.u1 = r[j].u1, w.v1 = r[j].v1;
+            i = j;
             struct cb_vec2 a, b, m;
-            float um = 0.5f * (float)(r[i].u0 + r[i].u1), vm = 0.5f * (float)(r[i].v0 + r[i].v1);
-            if (ground(cam, (float)r[i].u0, (float)r[i].v0 - 0.5f * (float)r[i].step, &a) != 0 ||
-                ground(cam, (float)r[i].u1, (float)r[i].v1 + 0.5f * (float)r[i].step, &b) != 0 ||
+            float um = 0.5f * (float)(w.u0 + w.u1), vm = 0.5f * (float)(w.v0 + w.v1);
+            if (ground(cam, (float)w.u0, (float)w.v0 - 0.5f * (float)w.step, &a) != 0 ||
+                ground(cam, (float)w.u1, (float)w.v1 + 0.5f * (float)w.step, &b) != 0 ||
                 ground(cam, um, vm, &m) != 0)
                 continue;
             if (cb_vec2_dist(a, b) > p->max_run_m) {
                 if (img && t)
-                    n = along_points(p, cam, img, t, &r[i], li, pts, n, max);
+                    n = along_points(p, cam, img, t, &w, li, pts, n, max);
                 continue;
             }
-            n = add_point(p, pts, n, um, vm, m, li, 0, half_step_sigma(cam, m, (float)r[i].step));
+            n = add_point(p, pts, n, um, vm, m, li, 0, half_step_sigma(cam, m, (float)w.step));
         }
+    }
+    if (img && t) {
+        int top = 0;
+        for (int i = 0; i < scan->n_lines; i++)
+            top = scan->lines[i].level > top ? scan->lines[i].level : top;
+        n = row_points(p, cam, img, t, 2 << top, pts, n, max);
     }
     return n;
 }
@@ -165,25 +271,34 @@ static void link_chains(const struct cb_line_params *p, struct work *w, int reac
     /* w->n and w->pts[0..n) are written by cb_line_points before the call;
      * cppcheck's cross-function check does not see it (zeroing the 16 KB
      * work area each frame to quiet it cost 25,000 instructions). */
+    float link_d[CB_LINE_MAX_POINTS];
+    int prev[CB_LINE_MAX_POINTS];
     /* cppcheck-suppress ctuuninitvar */
     for (int i = 0; i < w->n; i++)
-        w->next[i] = -1, w->has_prev[i] = 0;
+        w->next[i] = -1, w->has_prev[i] = 0, prev[i] = -1, link_d[i] = 0.0f;
     for (int i = 0; i < w->n; i++) {
         int best = -1;
         float best_d = p->link_m;
         for (int j = i + 1; j < w->n && w->pts[j].line <= w->pts[i].line + reach; j++) {
             /* Crossings link across scanlines; points of a line seen along
-             * one scanline link down it. */
+             * one scanline link down it. A point already linked to is
+             * taken over by a shorter link (first come is not nearest: a
+             * line's point would otherwise lose its neighbour to a point
+             * of another line a few scanlines back). */
             int same = w->pts[j].line == w->pts[i].line;
-            if ((same && !(w->pts[i].across && w->pts[j].across)) || w->has_prev[j])
+            if (same && !(w->pts[i].across && w->pts[j].across))
                 continue;
             float d = cb_vec2_dist(w->pts[i].g, w->pts[j].g);
-            if (d < best_d)
+            if (d < best_d && (!w->has_prev[j] || d < link_d[j]))
                 best_d = d, best = j;
         }
         if (best >= 0) {
+            if (w->has_prev[best])
+                w->next[prev[best]] = -1;
             w->next[i] = best;
             w->has_prev[best] = 1;
+            prev[best] = i;
+            link_d[best] = best_d;
         }
     }
     int k = 0;
@@ -254,28 +369,49 @@ static int circle3(struct cb_point2 a, struct cb_point2 b, struct cb_point2 c, s
     return 0;
 }
 
-/* The centre circle among the n points q (m): circles through spread
- * triples of the pool (deterministic: i, i + n/3, i + 2n/3) whose radius is
- * the field's, the one with most points within 2 split_m wins; Kasa's fit
- * and the geometric refinement on its points; then the radius, rms, arc
- * and count checks. Returns 0 and c, or -1. */
-static int fit_circle(const struct cb_line_params *p, struct cb_point2 *q, int n, struct cb_circle *c)
+/* Points of q within band of circle t (squared distances: no root). */
+static int circle_inliers(const struct cb_point2 *q, int n, const struct cb_circle *t, float band)
+{
+    float lo = t->r > band ? (t->r - band) * (t->r - band) : 0.0f, hi = (t->r + band) * (t->r + band);
+    int in = 0;
+    for (int k = 0; k < n; k++) {
+        float dx = q[k].x - t->cx, dy = q[k].y - t->cy, d2 = dx * dx + dy * dy;
+        in += d2 >= lo && d2 <= hi;
+    }
+    return in;
+}
+
+/* The centre circle among the n points q (m), which come chain by chain
+ * (chain j is q[cs[j] .. cs[j + 1])): circles through the first, middle
+ * and last point of every chain of 5 or more points (an arc's chain bends
+ * with it), and through spread triples of the pool (i, i + n/3, i + 2n/3),
+ * whose radius is the field's; the one with most points within 2 split_m
+ * wins; Kasa's fit and the geometric refinement on its points; then the
+ * radius, rms, arc and count checks. Returns 0 and c, or -1. */
+static int fit_circle(const struct cb_line_params *p, struct cb_point2 *q, int n, const int *cs, int n_chains,
+                      struct cb_circle *c)
 {
     struct cb_circle best;
     int best_in = 0, step = n / 24 > 1 ? n / 24 : 1;
     float band = 2.0f * p->split_m;
     if (n < 8)
         return -1;
-    for (int i = 0; i < n / 3; i += step) {
+    for (int j = 0; j < n_chains + n / 3; j++) {
         struct cb_circle t;
-        if (circle3(q[i], q[i + n / 3], q[i + 2 * (n / 3)], &t) != 0 ||
-            fabsf(t.r - p->circle_radius) > p->circle_tol * p->circle_radius)
-            continue;
-        int in = 0;
-        for (int k = 0; k < n; k++) {
-            float dx = q[k].x - t.cx, dy = q[k].y - t.cy;
-            in += fabsf(sqrtf(dx * dx + dy * dy) - t.r) <= band;
+        int a, b, e;
+        if (j < n_chains) {
+            a = cs[j], e = cs[j + 1] - 1, b = (a + e) / 2;
+            if (e - a < 4)
+                continue;
+        } else {
+            a = (j - n_chains) * step;
+            if (a >= n / 3)
+                break;
+            b = a + n / 3, e = a + 2 * (n / 3);
         }
+        if (circle3(q[a], q[b], q[e], &t) != 0 || fabsf(t.r - p->circle_radius) > p->circle_tol * p->circle_radius)
+            continue;
+        int in = circle_inliers(q, n, &t, band);
         if (in > best_in)
             best_in = in, best = t;
     }
@@ -311,8 +447,8 @@ int cb_line_corner(const struct cb_line_params *p, const struct cb_line_fit *a, 
                    struct cb_corner_percept *c)
 {
     float cr = cb_vec2_cross(a->dir, b->dir);
-    if (a->s1 - a->s0 < p->corner_gap_m || b->s1 - b->s0 < p->corner_gap_m)
-        return 0; /* too short to tell an end from an inside, or an arc's chord */
+    if (a->s1 - a->s0 < 0.5f * p->corner_gap_m || b->s1 - b->s0 < 0.5f * p->corner_gap_m)
+        return 0; /* too short for a direction, or an arc's chord */
     if (fabsf(cr) < cosf(p->corner_tol_deg * DEG))
         return 0; /* not 90 +- tol degrees apart */
     struct cb_vec2 d = cb_vec2_sub(b->centre, a->centre);
@@ -363,6 +499,53 @@ static int ground_class(const struct cb_camera *cam, const struct cb_image *img,
         return -1;
     int c = cb_scan_classify_pixel(t, img, iu, iv);
     return c == CB_COLOR_WHITE ? 1 : (c == CB_COLOR_GREEN ? 0 : -1);
+}
+
+/* 1 when ground point g looks white in the image within 1 px (3x3), 0 when
+ * not, -1 when it is out of the image (1 px margin) or behind the camera. */
+static int white_near(const struct cb_camera *cam, const struct cb_image *img, const struct cb_colortable *t,
+                      struct cb_vec2 g)
+{
+    float u, v;
+    if (cb_camera_project_point(cam, cb_vec3_make(g.x, g.y, 0.0f), &u, &v) != 0)
+        return -1;
+    int iu = (int)lrintf(u), iv = (int)lrintf(v);
+    if (iu < 1 || iv < 1 || iu >= img->width - 1 || iv >= img->height - 1)
+        return -1;
+    for (int dv = -1; dv <= 1; dv++)
+        for (int du = -1; du <= 1; du++)
+            if (cb_scan_classify_pixel(t, img, iu + du, iv + dv) == CB_COLOR_WHITE)
+                return 1;
+    return 0;
+}
+
+/* The image's word on a fitted circle: at 32 points around it (those in
+ * the image and within max_dist_m) the line must be painted (white within
+ * 1 px) at 60 % of them, and 0.15 m inside and outside it not at 70 % (a
+ * circle through a goal's white supports or through bits of straight lines
+ * passes over green and white alike). At least 8 points must be checkable. */
+static int circle_painted(const struct cb_line_params *p, const struct cb_camera *cam, const struct cb_image *img,
+                          const struct cb_colortable *t, const struct cb_circle *c)
+{
+    int seen = 0, on = 0, off_seen = 0, off_clear = 0;
+    for (int k = 0; k < 32; k++) {
+        float a = (float)k * (float)(2.0 * CB_PI / 32.0), ca = cosf(a), sa = sinf(a);
+        struct cb_vec2 q = cb_vec2_make(c->cx + c->r * ca, c->cy + c->r * sa);
+        if (cb_vec2_norm(q) > p->max_dist_m)
+            continue;
+        int w = white_near(cam, img, t, q);
+        if (w < 0)
+            continue;
+        seen++;
+        on += w;
+        for (int side = -1; side <= 1; side += 2) {
+            float r = c->r + 0.15f * (float)side;
+            int x = white_near(cam, img, t, cb_vec2_make(c->cx + r * ca, c->cy + r * sa));
+            if (x >= 0)
+                off_seen++, off_clear += !x;
+        }
+    }
+    return seen >= 8 && (float)on >= 0.6f * (float)seen && (float)off_clear >= 0.7f * (float)off_seen;
 }
 
 /* Beyond X along the extension of an arm (0.1, 0.15, 0.2 m past it): the
@@ -436,8 +619,20 @@ static int painted(const struct cb_camera *cam, const struct cb_image *img, cons
     return 0;
 }
 
+/* 1 when circle c's centre is within 2 m of one of the goal posts' feet:
+ * the centre circle's centre is 3.08 m from every post, so such a fit runs
+ * through the lines at a goal (its goal line, penalty lines, supports). */
+static int near_a_goal(const struct cb_circle *c, const struct cb_vec2 *goal_feet, int n_goal_feet)
+{
+    for (int i = 0; i < n_goal_feet; i++)
+        if (cb_vec2_dist(goal_feet[i], cb_vec2_make(c->cx, c->cy)) < 2.0f)
+            return 1;
+    return 0;
+}
+
 void cb_line_detect(const struct cb_line_params *p, const struct cb_scan *scan, const struct cb_camera *cam,
-                    const struct cb_image *img, const struct cb_colortable *t, struct cb_percepts *out)
+                    const struct cb_image *img, const struct cb_colortable *t, const struct cb_vec2 *goal_feet,
+                    int n_goal_feet, struct cb_percepts *out)
 {
     struct work w;
     struct cb_line_fit fits[CB_LINE_MAX_PIECES], lines[CB_LINE_MAX_PIECES];
@@ -452,6 +647,12 @@ void cb_line_detect(const struct cb_line_params *p, const struct cb_scan *scan, 
     for (int i = 0; i < scan->n_lines; i++)
         top = scan->lines[i].level > top ? scan->lines[i].level : top;
     link_chains(p, &w, 2 << top);
+#ifdef CB_LINE_DEBUG
+    for (int ch = 0; ch < w.n_chains; ch++)
+        for (int k = w.chain_start[ch]; k < w.chain_start[ch + 1]; k++)
+            fprintf(stderr, "lpt %d %.1f %.1f %.2f %.2f %d\n", ch, w.pts[w.order[k]].u, w.pts[w.order[k]].v,
+                    w.pts[w.order[k]].g.x, w.pts[w.order[k]].g.y, w.pts[w.order[k]].line);
+#endif
     for (int ch = 0; ch < w.n_chains; ch++)
         if (w.chain_start[ch + 1] - w.chain_start[ch] >= p->min_points)
             split(p, &w, w.chain_start[ch], w.chain_start[ch + 1] - 1);
@@ -517,14 +718,23 @@ void cb_line_detect(const struct cb_line_params *p, const struct cb_scan *scan, 
             for (int j = 0; j < w.piece_n[i]; j++)
                 on_long[w.order[w.piece_start[i] + j]] = 1;
     }
-    for (int i = 0; i < w.n; i++)
-        if (!on_long[i]) {
+    int cs[CB_LINE_MAX_POINTS + 1], n_cs = 0;
+    for (int ch = 0; ch < w.n_chains; ch++) {
+        cs[n_cs] = nq;
+        for (int k = w.chain_start[ch]; k < w.chain_start[ch + 1]; k++) {
+            int i = w.order[k];
+            if (on_long[i])
+                continue;
             q[nq].x = w.pts[i].g.x;
             q[nq].y = w.pts[i].g.y;
             nq++;
         }
+        n_cs += nq > cs[n_cs];
+    }
+    cs[n_cs] = nq;
     struct cb_circle circle;
-    if (fit_circle(p, q, nq, &circle) == 0) {
+    if (fit_circle(p, q, nq, cs, n_cs, &circle) == 0 && !near_a_goal(&circle, goal_feet, n_goal_feet) &&
+        (!img || !t || circle_painted(p, cam, img, t, &circle))) {
         out->circle_seen = 1;
         out->circle.centre = cb_vec2_make(circle.cx, circle.cy);
         out->circle.confidence = 1.0f - 0.5f * circle.rms / p->circle_rms_m;

@@ -27,6 +27,7 @@ static const struct cb_param_desc vision_params[] = {
     CB_PARAM_F(struct cb_vision_params, "goal", "min_aspect", goal.min_aspect, 0.0, 20.0),
     CB_PARAM_I(struct cb_vision_params, "goal", "min_width", goal.min_width, 1, 100),
     CB_PARAM_F(struct cb_vision_params, "goal", "min_confidence", goal.min_confidence, 0.0, 1.0),
+    CB_PARAM_F(struct cb_vision_params, "goal", "min_confidence_lines", goal.min_confidence_lines, 0.0, 1.0),
     CB_PARAM_F(struct cb_vision_params, "goal", "post_radius", goal.post_radius, 0.0, 0.5),
     CB_PARAM_F(struct cb_vision_params, "goal", "sigma_px", goal.sigma_px, 0.01, 10.0),
     CB_PARAM_F(struct cb_vision_params, "goal", "sigma_angle", goal.sigma_angle, 0.0001, 0.5),
@@ -35,6 +36,7 @@ static const struct cb_param_desc vision_params[] = {
     CB_PARAM_F(struct cb_vision_params, "lines", "link", line.link_m, 0.01, 2.0),
     CB_PARAM_F(struct cb_vision_params, "lines", "split", line.split_m, 0.001, 0.5),
     CB_PARAM_I(struct cb_vision_params, "lines", "min_points", line.min_points, 2, 64),
+    CB_PARAM_I(struct cb_vision_params, "lines", "row_spacing", line.row_spacing, 0, 64),
     CB_PARAM_F(struct cb_vision_params, "lines", "merge_deg", line.merge_deg, 0.1, 45.0),
     CB_PARAM_F(struct cb_vision_params, "circle", "radius", line.circle_radius, 0.1, 5.0),
     CB_PARAM_F(struct cb_vision_params, "circle", "tolerance", line.circle_tol, 0.01, 1.0),
@@ -124,10 +126,13 @@ void cb_vision_step(struct cb_vision *v, const struct cb_vision_params *p, const
         return;
     }
     cb_scan_run(&p->scan, camera, image, &v->table, &v->scan);
-    out->n_balls = cb_ball_detect(&p->ball, &v->scan, camera, image, &v->table, out->balls, CB_MAX_BALLS);
+    out->n_balls = cb_ball_detect(&p->ball, &p->distance.model[CB_DIST_BALL_RADIUS], &v->scan, camera, image, &v->table, out->balls, CB_MAX_BALLS);
     out->n_posts = cb_goal_detect(&p->goal, &p->distance, &v->scan, camera, image, &v->table, &v->goals, out->posts,
                                   CB_MAX_POSTS);
-    cb_line_detect(&p->line, &v->scan, camera, image, &v->table, out);
+    struct cb_vec2 feet[2 * CB_GOAL_CANDIDATES];
+    int n_feet = cb_goal_bar_feet(&p->goal, &p->distance, camera, &v->goals, feet, 2 * CB_GOAL_CANDIDATES);
+    cb_line_detect(&p->line, &v->scan, camera, image, &v->table, feet, n_feet, out);
+    cb_goal_detect_line_sides(&p->goal, &p->distance, camera, &v->goals, out);
     out->goal_target_known = cb_goal_target_detect(&p->target, &v->goals, v->opponent_goal_yellow, camera, image,
                                                    &v->table, &out->goal_target);
     out->on_goal_line = cb_goal_line_step(&v->goal_line, &p->goal_line, out, !v->opponent_goal_yellow);
