@@ -425,6 +425,7 @@ void render_realism_default(struct render_realism *r)
 void renderer_init(struct renderer *r, const struct render_realism *realism, uint64_t seed)
 {
     r->realism = *realism;
+    r->exhaustive = 0;
     r->noise_scaled_y = r->noise_scaled_uv = -1.0f;
     cb_rng_seed(&r->rng, seed, 4);
     for (int i = 0; i < RENDER_NOISE_TABLE; i++)
@@ -528,6 +529,81 @@ static void wall_fill(uint16_t *crow, int i0, int i1, int32_t pq, int32_t dpq, i
         crow[i] = RENDER_CODE(RENDER_MAT_WALL, ((pq & 0xffff) < WALL_JOINT ? -35 : -5) + (zq >> 16));
 }
 
+#if defined(__SSE2__) && !defined(RENDER_NO_SIMD)
+/* wall_at and wall_material for the rays a + k b of pixels k in [i, i1),
+ * four at a time (i1 - i a multiple of 4): the same IEEE float operations in
+ * the same order and the same truncations (cvttps2dq is C's (int) for these
+ * in-range values), so the same codes. Room pixels only, or all when all. */
+static void walls_exact(const struct render_scene *s, struct cb_vec3 c, struct cb_vec3 a, struct cb_vec3 b, int i,
+                        int i1, const uint8_t *room, int all, uint16_t *crow)
+{
+    const __m128 sign = _mm_set1_ps(-0.0f), tiny = _mm_set1_ps(1e-9f), zero = _mm_setzero_ps();
+    const __m128 ax = _mm_set1_ps(a.x), ay = _mm_set1_ps(a.y), az = _mm_set1_ps(a.z);
+    const __m128 bx = _mm_set1_ps(b.x), by = _mm_set1_ps(b.y), bz = _mm_set1_ps(b.z);
+    const __m128 cx = _mm_set1_ps(c.x), cy = _mm_set1_ps(c.y), cz = _mm_set1_ps(c.z), one = _mm_set1_ps(1.0f);
+    const __m128 rxp = _mm_set1_ps(s->room_x), rxn = _mm_set1_ps(-s->room_x);
+    const __m128 ryp = _mm_set1_ps(s->room_y), ryn = _mm_set1_ps(-s->room_y);
+    const __m128 wh = _mm_set1_ps(s->wall_height), c09 = _mm_set1_ps(0.9f), c28 = _mm_set1_ps(2.8f);
+    const __m128 c008 = _mm_set1_ps(0.08f), c12 = _mm_set1_ps(12.0f), c64 = _mm_set1_ps(64.0f);
+    const __m128 c6 = _mm_set1_ps(6.0f), cpan = _mm_set1_ps(1.0f / 1.2f), c002 = _mm_set1_ps(0.02f);
+    const __m128i lo = _mm_set1_epi32(0xff), m35 = _mm_set1_epi32(-35), m5 = _mm_set1_epi32(-5);
+    const __m128i mw = _mm_set1_epi32(RENDER_MAT_WALL << 8), mc = _mm_set1_epi32(RENDER_MAT_CURTAIN << 8);
+    const __m128i cf = _mm_set1_epi32((int)RENDER_CODE(RENDER_MAT_FLOOR, -20));
+    const __m128i ce = _mm_set1_epi32((int)RENDER_CODE(RENDER_MAT_CEILING, 0));
+    const __m128 four = _mm_set1_ps(4.0f);
+    __m128 fi = _mm_add_ps(_mm_set1_ps((float)i), _mm_set_ps(3.0f, 2.0f, 1.0f, 0.0f)); /* exact: small integers */
+    int i0 = i;
+    for (; i < i1; i += 4, fi = _mm_add_ps(fi, four)) {
+        __m128 dx = _mm_add_ps(ax, _mm_mul_ps(fi, bx));
+        __m128 dy = _mm_add_ps(ay, _mm_mul_ps(fi, by));
+        __m128 dz = _mm_add_ps(az, _mm_mul_ps(fi, bz));
+        __m128 bigx = _mm_cmpgt_ps(_mm_andnot_ps(sign, dx), tiny), bigy = _mm_cmpgt_ps(_mm_andnot_ps(sign, dy), tiny);
+        __m128 adx = _mm_or_ps(_mm_and_ps(bigx, dx), _mm_andnot_ps(bigx, tiny));
+        __m128 ady = _mm_or_ps(_mm_and_ps(bigy, dy), _mm_andnot_ps(bigy, tiny));
+        __m128 inv = _mm_div_ps(one, _mm_mul_ps(adx, ady));
+        __m128 px = _mm_cmpgt_ps(adx, zero), py = _mm_cmpgt_ps(ady, zero);
+        __m128 rx = _mm_or_ps(_mm_and_ps(px, rxp), _mm_andnot_ps(px, rxn));
+        __m128 ry = _mm_or_ps(_mm_and_ps(py, ryp), _mm_andnot_ps(py, ryn));
+        __m128 tx = _mm_mul_ps(_mm_mul_ps(_mm_sub_ps(rx, cx), ady), inv);
+        __m128 ty = _mm_mul_ps(_mm_mul_ps(_mm_sub_ps(ry, cy), adx), inv);
+        __m128 onx = _mm_cmplt_ps(tx, ty); /* an x wall (0 or 1) */
+        __m128 t = _mm_or_ps(_mm_and_ps(onx, tx), _mm_andnot_ps(onx, ty));
+        __m128 alx = _mm_add_ps(cy, _mm_mul_ps(tx, dy)), aly = _mm_add_ps(cx, _mm_mul_ps(ty, dx));
+        __m128 along = _mm_or_ps(_mm_and_ps(onx, alx), _mm_andnot_ps(onx, aly));
+        __m128 z = _mm_add_ps(cz, _mm_mul_ps(t, dz));
+        __m128 wall1 = _mm_andnot_ps(px, onx); /* wall 1: an x wall with dx not > 0 */
+        __m128 ceiling = _mm_cmpgt_ps(z, wh);
+        __m128 curtain = _mm_and_ps(wall1, _mm_and_ps(_mm_cmpgt_ps(along, c09), _mm_cmplt_ps(along, c28)));
+        __m128 floor_ = _mm_cmplt_ps(z, c008);
+        __m128 fold = _mm_add_ps(_mm_mul_ps(along, c12), c64);
+        __m128 ffr = _mm_sub_ps(_mm_mul_ps(c12, _mm_sub_ps(fold, _mm_cvtepi32_ps(_mm_cvttps_epi32(fold)))), c6);
+        __m128 pan = _mm_add_ps(_mm_mul_ps(along, cpan), c64);
+        __m128i joint = _mm_castps_si128(_mm_cmplt_ps(_mm_sub_ps(pan, _mm_cvtepi32_ps(_mm_cvttps_epi32(pan))), c002));
+        __m128i jsh = _mm_or_si128(_mm_and_si128(joint, m35), _mm_andnot_si128(joint, m5));
+        __m128i sw = _mm_add_epi32(jsh, _mm_cvttps_epi32(_mm_mul_ps(z, c6)));
+        __m128i cw = _mm_or_si128(mw, _mm_and_si128(sw, lo));
+        __m128i cc = _mm_or_si128(mc, _mm_and_si128(_mm_cvttps_epi32(ffr), lo));
+        /* wall_material's precedence: ceiling, curtain, floor, wall */
+        __m128i m = _mm_castps_si128(floor_);
+        __m128i r = _mm_or_si128(_mm_and_si128(m, cf), _mm_andnot_si128(m, cw));
+        m = _mm_castps_si128(curtain);
+        r = _mm_or_si128(_mm_and_si128(m, cc), _mm_andnot_si128(m, r));
+        m = _mm_castps_si128(ceiling);
+        r = _mm_or_si128(_mm_and_si128(m, ce), _mm_andnot_si128(m, r));
+        __m128i codes = _mm_packs_epi32(r, r); /* codes < 0x8000 */
+        if (all) {
+            _mm_storel_epi64((__m128i *)(crow + i), codes);
+        } else {
+            uint16_t q[8];
+            _mm_storeu_si128((__m128i *)q, codes);
+            for (int k = 0; k < 4; k++)
+                if (room[i + k - i0])
+                    crow[i + k] = q[k];
+        }
+    }
+}
+#endif
+
 /* Room pixels [i0, i1) of a row whose rays are a + i b and do not land on
  * the carpet or the floor (room[] flags them): the wall hit interpolated
  * between exact ends when both ends see the same wall from about the same
@@ -563,7 +639,14 @@ static void room_span(const struct render_scene *s, struct cb_vec3 c, struct cb_
                 crow[i] = wall_material(s, h0.wall, al, z);
         return;
     }
-    for (int i = i0; i < i1; i++)
+    int i = i0;
+#if defined(__SSE2__) && !defined(RENDER_NO_SIMD)
+    i = i0 + ((i1 - i0) & ~3);
+    walls_exact(s, c, a, b, i0, i, room, all, crow);
+#else
+    (void)all;
+#endif
+    for (; i < i1; i++)
         if (room[i - i0]) {
             struct wall_hit h = wall_at(s, c, a.x + (float)i * b.x, a.y + (float)i * b.y, a.z + (float)i * b.z);
             crow[i] = wall_material(s, h.wall, h.along, h.z);
@@ -790,9 +873,61 @@ static void draw_ground(const struct render_scene *s, const struct render_camera
     }
 }
 
-/* Image bounds of solid p: 0 when it cannot be seen, else [i0, i1) x [j0, j1). */
-static int prim_bounds(const struct render_prim *p, const struct render_camera *c, int *i0, int *i1, int *j0,
-                       int *j1)
+/* Which pixels of each row a solid may cover: its box (the solid's local
+ * extents) clipped to the camera's front, projected; the projection of a
+ * convex polytope is the convex hull of its projected edges, so a row's
+ * pixels lie between the leftmost and rightmost crossing of those edges
+ * with the row's centre line. Every pixel whose ray meets the solid has its
+ * centre inside, up to float rounding, which the 1 px margin on every side
+ * covers: the per-pixel ray tests inside decide, so the image is that of
+ * testing the whole bounding rectangle, without the rows' empty parts. */
+struct prim_rows {
+    int j0, j1;                   /* rows [j0, j1) */
+    int i0, i1;                   /* columns: the union of the rows' spans */
+    int lo[RENDER_MAX_HEIGHT];    /* row j: pixels [lo[j], hi[j]) */
+    int hi[RENDER_MAX_HEIGHT];
+    float fl[RENDER_MAX_HEIGHT];  /* px: row j's leftmost and rightmost edge crossing */
+    float fh[RENDER_MAX_HEIGHT];
+};
+
+#define PRIM_NEAR 0.01f /* m: box corners closer to the camera plane count as behind it */
+
+/* The image point of camera-frame point q (q.x > 0). */
+static void project_cam(const struct render_camera *c, struct cb_vec3 q, float *u, float *v)
+{
+    *u = 0.5f * (float)c->width - c->focal_px * q.y / q.x;
+    *v = 0.5f * (float)c->height - c->focal_px * q.z / q.x;
+}
+
+/* Widens the rows' spans of pr by segment (ua, va)-(ub, vb) (px): each row
+ * whose centre line is within 1 px of it takes the segment's point nearest
+ * that line. fl, fh: the h rows' extents (px). */
+static void rows_add_segment(float *fl, float *fh, int h, float ua, float va, float ub, float vb)
+{
+    if (va > vb) {
+        float t = ua;
+        ua = ub, ub = t;
+        t = va;
+        va = vb, vb = t;
+    }
+    float j0f = clampf(ceilf(va - 1.5f), 0.0f, (float)h), j1f = clampf(floorf(vb + 0.5f) + 1.0f, 0.0f, (float)h);
+    float dv = vb - va, k = dv > 1e-6f ? (ub - ua) / dv : 0.0f;
+    for (int j = (int)j0f; j < (int)j1f; j++) {
+        float y = clampf((float)j + 0.5f, va, vb);
+        float x = dv > 1e-6f ? ua + (y - va) * k : ua;
+        float x2 = dv > 1e-6f ? x : ub;
+        fl[j] = min2f(fl[j], min2f(x, x2));
+        fh[j] = max2f(fh[j], max2f(x, x2));
+    }
+}
+
+static void rows_whole(const struct render_camera *c, struct prim_rows *pr);
+
+/* The rows of solid p: 0 when it cannot be seen, else pr filled. A solid
+ * with no box corner in front of the camera is not drawn; one reaching
+ * within PRIM_NEAR of the camera's centre is tested over the whole image
+ * (its pixels need not be inside the clipped box's projection). */
+static int prim_rows(const struct render_prim *p, const struct render_camera *c, struct prim_rows *pr)
 {
     float e[3];
     if (p->kind == RENDER_PRIM_SPHERE)
@@ -801,38 +936,91 @@ static int prim_bounds(const struct render_prim *p, const struct render_camera *
         e[0] = e[1] = p->size[0], e[2] = p->size[1];
     else
         e[0] = p->size[0], e[1] = p->size[1], e[2] = p->size[2];
-    float umin = FLT_MAX, umax = -FLT_MAX, vmin = FLT_MAX, vmax = -FLT_MAX;
-    int front = 0, behind = 0;
-    const float near = 0.01f;
+    struct cb_vec3 q[8];
+    int front = 0;
     for (int k = 0; k < 8; k++) {
         struct cb_vec3 l = v3((k & 1) ? e[0] : -e[0], (k & 2) ? e[1] : -e[1], (k & 4) ? e[2] : -e[2]);
-        struct cb_vec3 wpt = cb_transform3_apply(&p->pose, l);
-        struct cb_vec3 q = mul_t(&c->pose.rot, cb_vec3_sub(wpt, c->pose.trans));
-        if (q.x > near) {
-            front++;
-            float u = 0.5f * (float)c->width - c->focal_px * q.y / q.x;
-            float v = 0.5f * (float)c->height - c->focal_px * q.z / q.x;
-            umin = u < umin ? u : umin, umax = u > umax ? u : umax;
-            vmin = v < vmin ? v : vmin, vmax = v > vmax ? v : vmax;
-        } else {
-            behind++;
-        }
+        q[k] = mul_t(&c->pose.rot, cb_vec3_sub(cb_transform3_apply(&p->pose, l), c->pose.trans));
+        front += q[k].x > PRIM_NEAR;
     }
     if (!front)
         return 0;
-    if (behind) {
-        umin = vmin = 0.0f;
-        umax = (float)c->width, vmax = (float)c->height;
+    int w = c->width, h = c->height;
+    float *fl = pr->fl, *fh = pr->fh;
+    for (int j = 0; j < h; j++)
+        fl[j] = FLT_MAX, fh[j] = -FLT_MAX;
+    if (front < 8) {
+        /* The camera's distance to the box (in the solid's frame) against the
+         * frustum's tip within PRIM_NEAR of the camera plane. */
+        struct cb_vec3 o = mul_t(&p->pose.rot, cb_vec3_sub(c->pose.trans, p->pose.trans));
+        float dx = fmaxf(fabsf(o.x) - e[0], 0.0f), dy = fmaxf(fabsf(o.y) - e[1], 0.0f), dz = fmaxf(fabsf(o.z) - e[2], 0.0f);
+        float tu = 0.5f * (float)w / c->focal_px, tv = 0.5f * (float)h / c->focal_px;
+        float tip2 = PRIM_NEAR * PRIM_NEAR * (1.0f + tu * tu + tv * tv) * 1.05f;
+        if (dx * dx + dy * dy + dz * dz <= tip2) {
+            rows_whole(c, pr);
+            return 1;
+        }
     }
-    *i0 = (int)clampf(floorf(umin) - 1.0f, 0.0f, (float)c->width);
-    *i1 = (int)clampf(ceilf(umax) + 1.0f, 0.0f, (float)c->width);
-    *j0 = (int)clampf(floorf(vmin) - 1.0f, 0.0f, (float)c->height);
-    *j1 = (int)clampf(ceilf(vmax) + 1.0f, 0.0f, (float)c->height);
-    return *i0 < *i1 && *j0 < *j1;
+    /* The 12 edges (corners differing in one bit), clipped to x >= PRIM_NEAR;
+     * where one crosses that plane, the crossing joins the near face. */
+    float nu[12], nv[12];
+    int n_near = 0;
+    for (int a = 0; a < 8; a++)
+        for (int bit = 1; bit < 8; bit <<= 1) {
+            int b = a | bit;
+            if (b == a)
+                continue;
+            int fa = q[a].x > PRIM_NEAR, fb = q[b].x > PRIM_NEAR;
+            if (!fa && !fb)
+                continue;
+            float ua, va, ub, vb;
+            if (fa && fb) {
+                project_cam(c, q[a], &ua, &va);
+                project_cam(c, q[b], &ub, &vb);
+            } else {
+                struct cb_vec3 in = fa ? q[a] : q[b], out = fa ? q[b] : q[a];
+                float t = (in.x - PRIM_NEAR) / (in.x - out.x);
+                struct cb_vec3 x = cb_vec3_add(in, cb_vec3_scale(cb_vec3_sub(out, in), t));
+                x.x = PRIM_NEAR;
+                project_cam(c, in, &ua, &va);
+                project_cam(c, x, &ub, &vb);
+                nu[n_near] = ub, nv[n_near] = vb;
+                n_near++;
+            }
+            rows_add_segment(fl, fh, h, ua, va, ub, vb);
+        }
+    for (int a = 0; a < n_near; a++)
+        for (int b = a + 1; b < n_near; b++)
+            rows_add_segment(fl, fh, h, nu[a], nv[a], nu[b], nv[b]);
+    pr->j0 = h, pr->j1 = 0, pr->i0 = w, pr->i1 = 0;
+    for (int j = 0; j < h; j++) {
+        int lo = 0, hi = 0;
+        if (fl[j] <= fh[j]) {
+            /* pixel i's centre is i + 0.5: i in [lo - 0.5, hi - 0.5], 1 px more each side */
+            lo = (int)clampf(floorf(fl[j] - 0.5f) - 1.0f, 0.0f, (float)w);
+            hi = (int)clampf(ceilf(fh[j] - 0.5f) + 2.0f, 0.0f, (float)w);
+        }
+        pr->lo[j] = lo, pr->hi[j] = hi;
+        if (lo < hi) {
+            pr->j0 = j < pr->j0 ? j : pr->j0;
+            pr->j1 = j + 1;
+            pr->i0 = lo < pr->i0 ? lo : pr->i0;
+            pr->i1 = hi > pr->i1 ? hi : pr->i1;
+        }
+    }
+    return pr->j0 < pr->j1;
+}
+
+/* Every row whole, for the reference image (renderer.exhaustive). */
+static void rows_whole(const struct render_camera *c, struct prim_rows *pr)
+{
+    pr->j0 = 0, pr->j1 = c->height, pr->i0 = 0, pr->i1 = c->width;
+    for (int j = 0; j < c->height; j++)
+        pr->lo[j] = 0, pr->hi[j] = c->width;
 }
 
 static void draw_prims(const struct render_scene *s, const struct render_camera *c, const struct ray_rows *rr,
-                       struct render_frame *out, struct render_boxes *ob)
+                       struct render_frame *out, struct render_boxes *ob, int exhaustive)
 {
     const struct cb_vec3 light = {0.35f, 0.25f, 0.90f};
     int w = c->width;
@@ -840,11 +1028,14 @@ static void draw_prims(const struct render_scene *s, const struct render_camera 
         ob->i0[k] = ob->j0[k] = INT32_MAX;
         ob->i1[k] = ob->j1[k] = 0;
     }
+    struct prim_rows pr;
     for (int k = 0; k < s->n_prims; k++) {
         const struct render_prim *p = &s->prims[k];
-        int i0, i1, j0, j1;
-        if (!prim_bounds(p, c, &i0, &i1, &j0, &j1))
+        if (!prim_rows(p, c, &pr))
             continue;
+        if (exhaustive)
+            rows_whole(c, &pr);
+        int j0 = pr.j0, j1 = pr.j1;
         const struct cb_mat3 *R = &p->pose.rot;
         struct cb_vec3 o = mul_t(R, cb_vec3_sub(c->pose.trans, p->pose.trans));
         struct cb_vec3 bl = mul_t(R, rr->b);
@@ -895,12 +1086,15 @@ static void draw_prims(const struct render_scene *s, const struct render_camera 
         float zc = o.z > 0.0f ? hl : -hl, ncap = o.z > 0.0f ? 1.0f : -1.0f;
         const int kind = p->kind;
         for (int j = j0; j < j1; j++) {
+            int i0 = pr.lo[j], i1 = pr.hi[j];
+            if (i0 >= i1)
+                continue;
             struct cb_vec3 al = mul_t(R, cb_vec3_add(rr->a0, cb_vec3_scale(rr->dj, (float)j)));
             size_t row = (size_t)j * (size_t)w;
             int in = 0; /* solids are convex: their pixels in a row are one run */
-            struct cb_vec3 d = {al.x + (float)(i0 - 1) * bl.x, al.y + (float)(i0 - 1) * bl.y, al.z + (float)(i0 - 1) * bl.z};
             for (int i = i0; i < i1; i++) {
-                d.x += bl.x, d.y += bl.y, d.z += bl.z; /* the ray of pixel i */
+                /* the ray of pixel i, whatever span it is tested in */
+                struct cb_vec3 d = {al.x + (float)i * bl.x, al.y + (float)i * bl.y, al.z + (float)i * bl.z};
                 float t;
                 uint16_t code;
                 if (kind == RENDER_PRIM_BOX) {
@@ -1287,7 +1481,7 @@ int render_frame_render(struct renderer *r, const struct render_scene *s, const 
     struct ray_rows rr;
     make_rays(c, &rr);
     draw_ground(s, c, &rr, out);
-    draw_prims(s, c, &rr, out, &r->boxes);
+    draw_prims(s, c, &rr, out, &r->boxes, r->exhaustive);
 
     /* Materials -> Y, U, V with illumination, colour temperature and vignetting. */
     struct render_shade *L = &r->luts;

@@ -255,6 +255,8 @@ struct render_boxes {
  * change between frames. */
 struct renderer {
     struct render_realism realism;
+    int exhaustive;                       /* 1: ray-test every pixel against every solid in front (the
+                                           * reference the per-row spans are tested against; slow), 0 */
     struct cb_rng rng;
     int8_t noise[RENDER_NOISE_TABLE];     /* unit Gaussian x 16 */
     /* Working state. */

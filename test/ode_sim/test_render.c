@@ -504,6 +504,55 @@ static void test_png_writer(void **state)
     assert_int_equal(render_write_png("/nonexistent-dir/x.png", rgb, 5, 3), -1);
 }
 
+/* The per-row spans each solid is ray-tested over give the image of testing
+ * every pixel: robots around the camera (one 0.15 m away, others beside and
+ * behind it, so their boxes straddle the camera plane), the goal's rods
+ * seen along and across, the ball at the image's edge. */
+static void test_row_spans_equal_exhaustive(void **state)
+{
+    (void)state;
+    static const float cams[][5] = {
+        /* x, y, z, yaw, pitch */
+        {2.6f, 0.3f, 0.45f, 0.0f, 0.1f},    /* before the yellow goal, its bar across the image */
+        {2.9f, 0.75f, 0.45f, -1.4f, 0.2f},  /* beside the yellow goal's left post, looking along the goal line */
+        {3.2f, -0.2f, 0.40f, 3.0f, -0.2f},  /* in the goal, looking out and up */
+        {0.0f, 0.0f, 0.50f, 0.8f, 0.4f},    /* midfield, among the robots */
+        {-2.8f, 0.0f, 0.45f, 3.14f, 0.0f},  /* the blue goal's keeper, its goal behind */
+    };
+    struct render_realism def;
+    render_realism_default(&def);
+    def.exposure = 0.0f;
+    for (size_t k = 0; k < sizeof cams / sizeof cams[0]; k++) {
+        const float *q = cams[k];
+        render_scene_clear_dynamic(&scene);
+        render_scene_set_ball(&scene, cb_vec3_make(q[0] + 0.5f * cosf(q[3] + 0.5f), q[1] + 0.5f * sinf(q[3] + 0.5f), 0.043f));
+        for (int r = 0; r < 6; r++) {
+            float a = q[3] + 0.6f + 1.05f * (float)r, d = 0.25f + 0.3f * (float)r;
+            render_scene_add_simple_robot(&scene, cb_pose2d_make(q[0] + d * cosf(a), q[1] + d * sinf(a), a + 0.3f),
+                                          r & 1 ? CB_TEAM_RED : CB_TEAM_BLUE);
+        }
+        struct render_camera c = make_camera(q[0], q[1], q[2], q[3], q[4], k % 2 ? 640 : 320);
+        renderer_init(&rd, &def, 3 + k);
+        renderer_init(&rd2, &def, 3 + k);
+        rd2.exhaustive = 1;
+        assert_int_equal(render_frame_render(&rd, &scene, &c, &frame), 0);
+        assert_int_equal(render_frame_render(&rd2, &scene, &c, &frame2), 0);
+        size_t n = (size_t)c.width * (size_t)c.height;
+        assert_memory_equal(frame.yuyv, frame2.yuyv, 2 * n);
+        assert_memory_equal(frame.classes, frame2.classes, n);
+        int solid_pixels = 0;
+        for (int o = 0; o < frame.n_objects; o++) {
+            assert_int_equal(frame.objects[o].pixels, frame2.objects[o].pixels);
+            if (frame.objects[o].type == RENDER_OBJ_ROBOT || frame.objects[o].type == RENDER_OBJ_POST)
+                solid_pixels += frame.objects[o].pixels;
+        }
+        assert_true(solid_pixels > 0); /* the scene shows solids */
+    }
+    struct render_realism off;
+    render_realism_off(&off);
+    renderer_init(&rd, &off, 1);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -520,6 +569,7 @@ int main(void)
         cmocka_unit_test(test_standing_camera_height),
         cmocka_unit_test(test_sim_robot_view),
         cmocka_unit_test(test_png_writer),
+        cmocka_unit_test(test_row_spans_equal_exhaustive),
     };
     return cmocka_run_group_tests(tests, setup, NULL);
 }
