@@ -426,6 +426,7 @@ void renderer_init(struct renderer *r, const struct render_realism *realism, uin
 {
     r->realism = *realism;
     r->exhaustive = 0;
+    r->truth = 1;
     r->noise_scaled_y = r->noise_scaled_uv = -1.0f;
     cb_rng_seed(&r->rng, seed, 4);
     for (int i = 0; i < RENDER_NOISE_TABLE; i++)
@@ -769,6 +770,59 @@ static void spans_setup(struct ground_spans *g, struct cb_vec3 a, struct cb_vec3
         span_setup(g, k, a, b, kz, ox, oy);
 }
 
+/* The ground's constants in texels (draw_ground). */
+struct ground_consts {
+    float ox, oy, kz;     /* camera position; -height */
+    float twf, thf;       /* texture size */
+    float rx0, rx1, ry0, ry1; /* the floor between the carpet and the walls */
+};
+
+#if defined(__SSE2__) && !defined(RENDER_NO_SIMD)
+/* draw_ground's exact per-pixel path for the rays a + k b of pixels
+ * k = i .. i + 3: the same IEEE float operations and truncations, carpet and
+ * floor codes into crow, room[k - i] set where the ray goes to the walls.
+ * Returns how many do. */
+static int ground_exact4(const struct render_scene *s, const struct ground_consts *g, struct cb_vec3 a,
+                         struct cb_vec3 b, int i, uint16_t *crow, uint8_t *room)
+{
+    __m128 fi = _mm_add_ps(_mm_set1_ps((float)i), _mm_set_ps(3.0f, 2.0f, 1.0f, 0.0f));
+    __m128 dx = _mm_add_ps(_mm_set1_ps(a.x), _mm_mul_ps(fi, _mm_set1_ps(b.x)));
+    __m128 dy = _mm_add_ps(_mm_set1_ps(a.y), _mm_mul_ps(fi, _mm_set1_ps(b.y)));
+    __m128 dz = _mm_add_ps(_mm_set1_ps(a.z), _mm_mul_ps(fi, _mm_set1_ps(b.z)));
+    __m128 down = _mm_cmplt_ps(dz, _mm_setzero_ps());
+    __m128 t = _mm_div_ps(_mm_set1_ps(g->kz), _mm_or_ps(_mm_and_ps(down, dz), _mm_andnot_ps(down, _mm_set1_ps(-1.0f))));
+    __m128 fx = _mm_add_ps(_mm_set1_ps(g->ox), _mm_mul_ps(t, dx));
+    __m128 fy = _mm_add_ps(_mm_set1_ps(g->oy), _mm_mul_ps(t, dy));
+    const __m128 m1 = _mm_set1_ps(-1.0f), one = _mm_set1_ps(1.0f);
+    __m128 near = _mm_and_ps(_mm_and_ps(_mm_cmpgt_ps(fx, m1), _mm_cmplt_ps(fx, _mm_set1_ps(g->twf))),
+                             _mm_and_ps(_mm_cmpgt_ps(fy, m1), _mm_cmplt_ps(fy, _mm_set1_ps(g->thf))));
+    near = _mm_and_ps(near, down);
+    /* near: fx + 1 in (0, tw + 1), so the conversion is in range; elsewhere 0 */
+    __m128i ix = _mm_sub_epi32(_mm_cvttps_epi32(_mm_and_ps(near, _mm_add_ps(fx, one))), _mm_set1_epi32(1));
+    __m128i iy = _mm_sub_epi32(_mm_cvttps_epi32(_mm_and_ps(near, _mm_add_ps(fy, one))), _mm_set1_epi32(1));
+    __m128 floor_ = _mm_and_ps(_mm_and_ps(_mm_cmpgt_ps(fx, _mm_set1_ps(g->rx0)), _mm_cmplt_ps(fx, _mm_set1_ps(g->rx1))),
+                               _mm_and_ps(_mm_cmpgt_ps(fy, _mm_set1_ps(g->ry0)), _mm_cmplt_ps(fy, _mm_set1_ps(g->ry1))));
+    floor_ = _mm_and_ps(floor_, down);
+    int32_t vx[4], vy[4];
+    _mm_storeu_si128((__m128i *)vx, ix);
+    _mm_storeu_si128((__m128i *)vy, iy);
+    int nm = _mm_movemask_ps(near), fm = _mm_movemask_ps(floor_), n_room = 0;
+    unsigned tw = (unsigned)s->tex_w, th = (unsigned)s->tex_h;
+    for (int k = 0; k < 4; k++) {
+        room[k] = 0;
+        if ((nm >> k & 1) && (unsigned)vx[k] < tw && (unsigned)vy[k] < th) {
+            crow[i + k] = s->tex_code[s->tex[(unsigned)vy[k] * RENDER_TEX_MAX_W + (unsigned)vx[k]]];
+        } else if (fm >> k & 1) {
+            crow[i + k] = RENDER_CODE(RENDER_MAT_FLOOR, 0);
+        } else {
+            room[k] = 1;
+            n_room++;
+        }
+    }
+    return n_room;
+}
+#endif
+
 static void draw_ground(const struct render_scene *s, const struct render_camera *c, const struct ray_rows *rr,
                         struct render_frame *out)
 {
@@ -784,6 +838,10 @@ static void draw_ground(const struct render_scene *s, const struct render_camera
     /* The floor between the carpet and the walls, in texels. */
     float rx0 = (-s->room_x - s->tex_x0) * inv, rx1 = (s->room_x - s->tex_x0) * inv;
     float ry0 = (-s->room_y - s->tex_y0) * inv, ry1 = (s->room_y - s->tex_y0) * inv;
+    const struct ground_consts gx = {ox, oy, kz, twf, thf, rx0, rx1, ry0, ry1};
+#if !defined(__SSE2__) || defined(RENDER_NO_SIMD)
+    (void)gx;
+#endif
     struct ground_spans g;
     g.n = (w + 15) / 16;
     for (int k = 0; k < g.n; k++) {
@@ -842,7 +900,12 @@ static void draw_ground(const struct render_scene *s, const struct render_camera
                     }
                 }
             } else {
-                for (int i = i0; i < i1; i++) {
+                int i = i0;
+#if defined(__SSE2__) && !defined(RENDER_NO_SIMD)
+                for (; i + 4 <= i1; i += 4)
+                    n_room += ground_exact4(s, &gx, a, rr->b, i, crow, room + (i - i0));
+#endif
+                for (; i < i1; i++) {
                     float dx = a.x + (float)i * bx, dy = a.y + (float)i * by, dz = a.z + (float)i * bz;
                     room[i - i0] = 0;
                     if (dz < 0.0f) {
@@ -946,9 +1009,6 @@ static int prim_rows(const struct render_prim *p, const struct render_camera *c,
     if (!front)
         return 0;
     int w = c->width, h = c->height;
-    float *fl = pr->fl, *fh = pr->fh;
-    for (int j = 0; j < h; j++)
-        fl[j] = FLT_MAX, fh[j] = -FLT_MAX;
     if (front < 8) {
         /* The camera's distance to the box (in the solid's frame) against the
          * frustum's tip within PRIM_NEAR of the camera plane. */
@@ -963,32 +1023,46 @@ static int prim_rows(const struct render_prim *p, const struct render_camera *c,
     }
     /* The 12 edges (corners differing in one bit), clipped to x >= PRIM_NEAR;
      * where one crosses that plane, the crossing joins the near face. */
-    float nu[12], nv[12];
-    int n_near = 0;
+    float cu[8], cv[8], su[24], sv[24], nu[12], nv[12];
+    int n_seg = 0, n_near = 0;
+    float umin = FLT_MAX, umax = -FLT_MAX, vmin = FLT_MAX, vmax = -FLT_MAX;
+    for (int k = 0; k < 8; k++)
+        if (q[k].x > PRIM_NEAR) {
+            project_cam(c, q[k], &cu[k], &cv[k]);
+            umin = min2f(umin, cu[k]), umax = max2f(umax, cu[k]);
+            vmin = min2f(vmin, cv[k]), vmax = max2f(vmax, cv[k]);
+        }
     for (int a = 0; a < 8; a++)
         for (int bit = 1; bit < 8; bit <<= 1) {
             int b = a | bit;
             if (b == a)
                 continue;
             int fa = q[a].x > PRIM_NEAR, fb = q[b].x > PRIM_NEAR;
-            if (!fa && !fb)
-                continue;
-            float ua, va, ub, vb;
             if (fa && fb) {
-                project_cam(c, q[a], &ua, &va);
-                project_cam(c, q[b], &ub, &vb);
-            } else {
-                struct cb_vec3 in = fa ? q[a] : q[b], out = fa ? q[b] : q[a];
-                float t = (in.x - PRIM_NEAR) / (in.x - out.x);
-                struct cb_vec3 x = cb_vec3_add(in, cb_vec3_scale(cb_vec3_sub(out, in), t));
+                su[2 * n_seg] = cu[a], sv[2 * n_seg] = cv[a];
+                su[2 * n_seg + 1] = cu[b], sv[2 * n_seg + 1] = cv[b];
+                n_seg++;
+            } else if (fa || fb) {
+                int in = fa ? a : b, out = fa ? b : a;
+                float t = (q[in].x - PRIM_NEAR) / (q[in].x - q[out].x);
+                struct cb_vec3 x = cb_vec3_add(q[in], cb_vec3_scale(cb_vec3_sub(q[out], q[in]), t));
                 x.x = PRIM_NEAR;
-                project_cam(c, in, &ua, &va);
-                project_cam(c, x, &ub, &vb);
-                nu[n_near] = ub, nv[n_near] = vb;
-                n_near++;
+                project_cam(c, x, &nu[n_near], &nv[n_near]);
+                umin = min2f(umin, nu[n_near]), umax = max2f(umax, nu[n_near]);
+                vmin = min2f(vmin, nv[n_near]), vmax = max2f(vmax, nv[n_near]);
+                su[2 * n_seg] = cu[in], sv[2 * n_seg] = cv[in];
+                su[2 * n_seg + 1] = nu[n_near], sv[2 * n_seg + 1] = nv[n_near];
+                n_seg++, n_near++;
             }
-            rows_add_segment(fl, fh, h, ua, va, ub, vb);
         }
+    /* wholly beside, above or below the image (the margins as in the rows) */
+    if (umax < -2.0f || umin > (float)w + 2.0f || vmax < -2.0f || vmin > (float)h + 2.0f)
+        return 0;
+    float *fl = pr->fl, *fh = pr->fh;
+    for (int j = 0; j < h; j++)
+        fl[j] = FLT_MAX, fh[j] = -FLT_MAX;
+    for (int k = 0; k < n_seg; k++)
+        rows_add_segment(fl, fh, h, su[2 * k], sv[2 * k], su[2 * k + 1], sv[2 * k + 1]);
     for (int a = 0; a < n_near; a++)
         for (int b = a + 1; b < n_near; b++)
             rows_add_segment(fl, fh, h, nu[a], nv[a], nu[b], nv[b]);
@@ -1349,8 +1423,10 @@ static void shade_row_c(const struct render_shade *L, const uint16_t *code, uint
 {
     for (int i = i0; i < w; i += 2) {
         unsigned c0 = code[i], c1 = code[i + 1], m0 = c0 >> 8, m1 = c1 >> 8;
-        cls[i] = L->cls[m0];
-        cls[i + 1] = L->cls[m1];
+        if (cls) {
+            cls[i] = L->cls[m0];
+            cls[i + 1] = L->cls[m1];
+        }
         int32_t v0 = L->vrow - L->ucol[i], v1 = L->vrow - L->ucol[i + 1];
         int32_t y0 = shr4(sat_s16(mulhi16(L->ly[c0], v0) + L->yoff));
         int32_t y1 = shr4(sat_s16(mulhi16(L->ly[c1], v1) + L->yoff));
@@ -1363,13 +1439,14 @@ static void shade_row_c(const struct render_shade *L, const uint16_t *code, uint
     }
 }
 
-/* One row: materials -> classes and YUYV with noise (no blur). ny and nuv
- * point at this row's noise (w samples each; chroma: U at even, V at odd). */
+/* One row: materials -> classes (when truth) and YUYV with noise (no blur).
+ * ny and nuv point at this row's noise (w samples each; chroma: U at even, V
+ * at odd). */
 static void shade_row(const struct render_shade *L, struct render_frame *f, size_t row, int w, const int16_t *ny,
-                      const int16_t *nuv)
+                      const int16_t *nuv, int truth)
 {
     const uint16_t *code = f->code + row;
-    uint8_t *cls = f->classes + row, *dst = f->yuyv + 2 * row;
+    uint8_t *cls = truth ? f->classes + row : NULL, *dst = f->yuyv + 2 * row;
     int i = 0;
 #if defined(__SSE2__) && !defined(RENDER_NO_SIMD)
     const __m128i yoff = _mm_set1_epi16(L->yoff), coff = _mm_set1_epi16(L->coff), vr = _mm_set1_epi16(L->vrow);
@@ -1380,8 +1457,10 @@ static void shade_row(const struct render_shade *L, struct render_frame *f, size
         __m128i qv = _mm_or_si128(_mm_and_si128(_mm_srli_epi32(cv, 4), pair_hi), _mm_srli_epi32(cv, 24));
         unsigned q0 = (unsigned)_mm_cvtsi128_si32(qv), q1 = (unsigned)_mm_extract_epi16(qv, 2);
         unsigned q2 = (unsigned)_mm_extract_epi16(qv, 4), q3 = (unsigned)_mm_extract_epi16(qv, 6);
-        memcpy(cls + i, &L->cls2[q0], 2), memcpy(cls + i + 2, &L->cls2[q1], 2);
-        memcpy(cls + i + 4, &L->cls2[q2], 2), memcpy(cls + i + 6, &L->cls2[q3], 2);
+        if (cls) {
+            memcpy(cls + i, &L->cls2[q0], 2), memcpy(cls + i + 2, &L->cls2[q1], 2);
+            memcpy(cls + i + 4, &L->cls2[q2], 2), memcpy(cls + i + 6, &L->cls2[q3], 2);
+        }
         __m128i yl = _mm_cvtsi32_si128(L->ly[code[i]]);
         yl = _mm_insert_epi16(yl, L->ly[code[i + 1]], 1);
         yl = _mm_insert_epi16(yl, L->ly[code[i + 2]], 2);
@@ -1533,8 +1612,12 @@ int render_frame_render(struct renderer *r, const struct render_scene *s, const 
     scale_noise(r);
 
     uint32_t count[RENDER_MAX_OBJECTS];
-    count_objects(s, out, &r->boxes, count);
-    fill_truth(s, c, out, count);
+    if (r->truth) {
+        count_objects(s, out, &r->boxes, count);
+        fill_truth(s, c, out, count);
+    } else {
+        out->n_objects = 0;
+    }
 
     /* Motion blur: the image moves by f * (omega_z, -omega_y) * exposure. */
     float bx = c->focal_px * c->omega.z * q->exposure, by = -c->focal_px * c->omega.y * q->exposure;
@@ -1550,7 +1633,7 @@ int render_frame_render(struct renderer *r, const struct render_scene *s, const 
             shade_row_planes(L, out, row, w);
         } else {
             noise_row(r, noisy, w, &ny, &nuv);
-            shade_row(L, out, row, w, ny, nuv);
+            shade_row(L, out, row, w, ny, nuv, r->truth);
         }
     }
     if (blur) {

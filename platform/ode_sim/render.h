@@ -257,6 +257,8 @@ struct renderer {
     struct render_realism realism;
     int exhaustive;                       /* 1: ray-test every pixel against every solid in front (the
                                            * reference the per-row spans are tested against; slow), 0 */
+    int truth;                            /* 1 (renderer_init): fill the frame's classes and objects; 0: only
+                                           * the YUYV image (classes left stale, no objects; the same pixels) */
     struct cb_rng rng;
     int8_t noise[RENDER_NOISE_TABLE];     /* unit Gaussian x 16 */
     /* Working state. */
@@ -278,8 +280,8 @@ struct renderer {
 /* Seeds r (the noise table and every per-frame draw come from seed). */
 void renderer_init(struct renderer *r, const struct render_realism *realism, uint64_t seed);
 
-/* Renders scene s seen by camera c into out (frame, classes, objects).
- * Returns 0, or -1 when c's size is out of range. */
+/* Renders scene s seen by camera c into out (frame; classes and objects
+ * when r->truth). Returns 0, or -1 when c's size is out of range. */
 int render_frame_render(struct renderer *r, const struct render_scene *s, const struct render_camera *c,
                         struct render_frame *out);
 

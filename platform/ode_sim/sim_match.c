@@ -11,56 +11,18 @@
 #include "cb/plan_layers.h"
 #include "cb/team_packet.h"
 #include "cblcm_match_t.h"
-#include "render_sim.h"
+#include "sim_camera.h"
 #include "sim_network.h"
 #include "sim_referee.h"
 
 #define ERR_BINS 1000     /* loc error histogram: 1 cm bins up to 10 m */
 #define STUCK_WINDOW_S 30.0
 
-/* The camera hook's state: one renderer (noise stream) per robot. */
-struct match_camera {
-    struct renderer rd[CB_MAX_ROBOTS];
-    struct render_scene scene;
-    struct render_frame frame;
-    struct cb_camera_params cam;
-    int width;
-    int bodies;
-    const struct sim_referee *ref; /* a removed robot's camera is off (it stands off the field) */
-    double cpu_s;
-    uint32_t frames[CB_MAX_ROBOTS];
-};
-
-/* The scene robot r sees with simple robots: the ball, and every other
- * robot as render_scene_add_simple_robot at its torso's ground pose (the
- * viewer's own body is not drawn). Drawing every ODE link instead
- * (render_sim_scene) ray-casts ~20 solids per robot and the viewer's own
- * legs fill the lower image: 5-10x the frame. */
-static int simple_scene(struct render_scene *s, const struct sim_world *w, int viewer)
-{
-    render_scene_clear_dynamic(s);
-    double b[3];
-    const dReal *bp = dBodyGetPosition(w->ball);
-    b[0] = bp[0], b[1] = bp[1], b[2] = bp[2];
-    if (render_scene_set_ball(s, cb_vec3_make((float)b[0], (float)b[1], (float)b[2])) != 0)
-        return -1;
-    for (int r = 0; r < w->n_robots; r++) {
-        if (r == viewer)
-            continue;
-        double t[3];
-        sim_robot_torso_pose(w, r, t);
-        struct cb_pose2d pose = cb_pose2d_make((float)t[0], (float)t[1], (float)t[2]);
-        if (render_scene_add_simple_robot(s, pose, w->robots[r].player.config.player.team_color) < 0)
-            return -1;
-    }
-    return 0;
-}
-
 struct match {
     struct sim_world world;
     struct sim_referee ref;
     struct sim_network net;
-    struct match_camera camera;
+    struct sim_camera camera; /* the robots' cameras (sim_camera.h) */
     struct cb_player_config config;
     uint32_t err_hist[CB_MAX_ROBOTS][ERR_BINS];
     uint32_t last_cognition[CB_MAX_ROBOTS];
@@ -99,29 +61,11 @@ void sim_match_default_args(struct sim_match_args *a)
     a->body_file = "config/nao_body.ini";
 }
 
-static int camera_hook(void *ctx, const struct sim_world *w, int r, struct cb_image *img)
+/* sim_camera's off: a removed robot's camera is off (it stands off the field). */
+static int camera_off(const void *ctx, int r)
 {
-    struct match_camera *c = ctx;
-    if (c->ref && c->ref->robots[r].penalty)
-        return -1;
-    double t0 = cpu_now();
-    int rc;
-    if (c->bodies) {
-        rc = render_sim_view(&c->rd[r], &c->scene, w, r, &c->cam, c->width, &c->frame);
-    } else {
-        struct render_camera cam;
-        rc = render_sim_camera(&cam, w, r, &c->cam, c->width) != 0 || simple_scene(&c->scene, w, r) != 0
-                 ? -1
-                 : render_frame_render(&c->rd[r], &c->scene, &cam, &c->frame);
-    }
-    c->cpu_s += cpu_now() - t0;
-    if (rc != 0)
-        return -1;
-    img->yuyv = c->frame.yuyv;
-    img->width = c->frame.width;
-    img->height = c->frame.height;
-    img->frame = c->frames[r]++;
-    return 0;
+    const struct sim_referee *ref = ctx;
+    return ref->robots[r].penalty != 0;
 }
 
 /* Robot r's true pose in its team's field frame. */
@@ -216,15 +160,11 @@ static int setup(struct match *m, const struct sim_match_args *a, char *err, siz
      * (render.c): 10x the rest of the frame while walking. Off unless asked. */
     if (!a->blur)
         real.exposure = 0.0f;
-    render_scene_init(&m->camera.scene, &cb_field_2008, a->seed);
-    for (int r = 0; r < robots; r++)
-        renderer_init(&m->camera.rd[r], &real, a->seed * 7919u + (uint64_t)r);
-    m->camera.cam = m->config.camera;
-    m->camera.width = a->width;
-    m->camera.bodies = a->bodies;
-    m->camera.ref = &m->ref;
-    m->world.camera = camera_hook;
-    m->world.camera_ctx = &m->camera;
+    if (sim_camera_init_match(&m->camera, a->width, &real, a->seed, a->bodies, camera_off, &m->ref) != 0) {
+        snprintf(err, n, "camera width %d: must be 320 or 640", a->width);
+        return -1;
+    }
+    sim_world_set_camera(&m->world, &m->camera);
     m->world.profile = 1;
     m->trace_falls = getenv("CB_MATCH_FALLS") != NULL;
     m->trace_state = getenv("CB_MATCH_DEBUG") != NULL;

@@ -68,12 +68,54 @@ static void test_without_a_camera_cognition_gets_no_frame(void **state)
     sim_world_destroy(&world);
 }
 
+static int robot_off(const void *ctx, int r)
+{
+    return r == *(const int *)ctx;
+}
+
+/* The match's camera: robot 1's camera is off, so it gets no frame and sees
+ * no ball; robot 0 sees the ball 2 m ahead as with the full bodies, its
+ * frame without the ground truth; the frames and the CPU time are counted. */
+static void test_match_camera_off_robot_and_no_truth(void **state)
+{
+    (void)state;
+    struct cb_config_error e;
+    char msg[256];
+    assert_int_equal(cb_body_load_file("config/nao_body.ini", &body, &e), 0);
+    cb_player_default_config(&config);
+    assert_int_equal(cb_player_load_config("config", &config, &e), 0);
+    struct sim_params p;
+    sim_default_params(&p);
+    assert_int_equal(sim_world_create(&world, &p, &body, &config, 2, 1, msg, sizeof msg), 0);
+    sim_robot_place(&world, 0, -1.0, 0.0, 0.0, config.motion.stand_pose, 0.0);
+    sim_robot_place(&world, 1, -1.0, 1.5, 0.0, config.motion.stand_pose, 0.0);
+    sim_ball_place(&world, 1.0, 0.0);
+    int off = 1;
+    assert_int_equal(sim_camera_init_match(&camera, 320, NULL, 7, 0, robot_off, &off), 0);
+    assert_int_equal(sim_camera_init_match(&camera, 300, NULL, 7, 0, robot_off, &off), -1);
+    assert_int_equal(sim_camera_init_match(&camera, 320, NULL, 7, 0, robot_off, &off), 0);
+    sim_world_set_camera(&world, &camera);
+    for (int c = 0; c < 20; c++)
+        sim_world_cycle(&world);
+    assert_int_equal(camera.frames[0], 3);
+    assert_int_equal(camera.frames[1], 0);
+    assert_int_equal(camera.rendered, 3);
+    assert_int_equal(camera.frame.n_objects, 0);
+    assert_true(camera.cpu_s > 0.0);
+    const struct cb_percepts *pc = &world.robots[0].player.robot.percepts;
+    assert_int_equal(pc->n_balls, 1);
+    assert_true(fabsf(pc->balls[0].dist - 2.0f) < 0.2f);
+    assert_int_equal(world.robots[1].player.robot.percepts.n_balls, 0);
+    sim_world_destroy(&world);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_frames_arrive_at_15_per_second),
         cmocka_unit_test(test_cognition_sees_the_ball_in_the_rendered_frame),
         cmocka_unit_test(test_without_a_camera_cognition_gets_no_frame),
+        cmocka_unit_test(test_match_camera_off_robot_and_no_truth),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
