@@ -575,22 +575,28 @@ static void walls_exact(const struct render_scene *s, struct cb_vec3 c, struct c
         __m128 wall1 = _mm_andnot_ps(px, onx); /* wall 1: an x wall with dx not > 0 */
         __m128 ceiling = _mm_cmpgt_ps(z, wh);
         __m128 curtain = _mm_and_ps(wall1, _mm_and_ps(_mm_cmpgt_ps(along, c09), _mm_cmplt_ps(along, c28)));
-        __m128 floor_ = _mm_cmplt_ps(z, c008);
-        __m128 fold = _mm_add_ps(_mm_mul_ps(along, c12), c64);
-        __m128 ffr = _mm_sub_ps(_mm_mul_ps(c12, _mm_sub_ps(fold, _mm_cvtepi32_ps(_mm_cvttps_epi32(fold)))), c6);
-        __m128 pan = _mm_add_ps(_mm_mul_ps(along, cpan), c64);
-        __m128i joint = _mm_castps_si128(_mm_cmplt_ps(_mm_sub_ps(pan, _mm_cvtepi32_ps(_mm_cvttps_epi32(pan))), c002));
-        __m128i jsh = _mm_or_si128(_mm_and_si128(joint, m35), _mm_andnot_si128(joint, m5));
-        __m128i sw = _mm_add_epi32(jsh, _mm_cvttps_epi32(_mm_mul_ps(z, c6)));
-        __m128i cw = _mm_or_si128(mw, _mm_and_si128(sw, lo));
-        __m128i cc = _mm_or_si128(mc, _mm_and_si128(_mm_cvttps_epi32(ffr), lo));
-        /* wall_material's precedence: ceiling, curtain, floor, wall */
-        __m128i m = _mm_castps_si128(floor_);
-        __m128i r = _mm_or_si128(_mm_and_si128(m, cf), _mm_andnot_si128(m, cw));
-        m = _mm_castps_si128(curtain);
-        r = _mm_or_si128(_mm_and_si128(m, cc), _mm_andnot_si128(m, r));
-        m = _mm_castps_si128(ceiling);
-        r = _mm_or_si128(_mm_and_si128(m, ce), _mm_andnot_si128(m, r));
+        /* wall_material's precedence: ceiling, curtain, floor, wall (the
+         * curtain's and the panels' codes only where some lane needs them) */
+        __m128i r = ce;
+        if (_mm_movemask_ps(ceiling) != 0xf) {
+            __m128 floor_ = _mm_cmplt_ps(z, c008);
+            __m128 pan = _mm_add_ps(_mm_mul_ps(along, cpan), c64);
+            __m128i joint = _mm_castps_si128(_mm_cmplt_ps(_mm_sub_ps(pan, _mm_cvtepi32_ps(_mm_cvttps_epi32(pan))), c002));
+            __m128i jsh = _mm_or_si128(_mm_and_si128(joint, m35), _mm_andnot_si128(joint, m5));
+            __m128i sw = _mm_add_epi32(jsh, _mm_cvttps_epi32(_mm_mul_ps(z, c6)));
+            __m128i cw = _mm_or_si128(mw, _mm_and_si128(sw, lo));
+            __m128i m = _mm_castps_si128(floor_);
+            r = _mm_or_si128(_mm_and_si128(m, cf), _mm_andnot_si128(m, cw));
+            if (_mm_movemask_ps(curtain)) {
+                __m128 fold = _mm_add_ps(_mm_mul_ps(along, c12), c64);
+                __m128 ffr = _mm_sub_ps(_mm_mul_ps(c12, _mm_sub_ps(fold, _mm_cvtepi32_ps(_mm_cvttps_epi32(fold)))), c6);
+                __m128i cc = _mm_or_si128(mc, _mm_and_si128(_mm_cvttps_epi32(ffr), lo));
+                m = _mm_castps_si128(curtain);
+                r = _mm_or_si128(_mm_and_si128(m, cc), _mm_andnot_si128(m, r));
+            }
+            m = _mm_castps_si128(ceiling);
+            r = _mm_or_si128(_mm_and_si128(m, ce), _mm_andnot_si128(m, r));
+        }
         __m128i codes = _mm_packs_epi32(r, r); /* codes < 0x8000 */
         if (all) {
             _mm_storel_epi64((__m128i *)(crow + i), codes);
@@ -803,15 +809,28 @@ static int ground_exact4(const struct render_scene *s, const struct ground_const
     __m128 floor_ = _mm_and_ps(_mm_and_ps(_mm_cmpgt_ps(fx, _mm_set1_ps(g->rx0)), _mm_cmplt_ps(fx, _mm_set1_ps(g->rx1))),
                                _mm_and_ps(_mm_cmpgt_ps(fy, _mm_set1_ps(g->ry0)), _mm_cmplt_ps(fy, _mm_set1_ps(g->ry1))));
     floor_ = _mm_and_ps(floor_, down);
+    /* on the texture: near and 0 <= ix < tw, 0 <= iy < th (ix, iy >= -1 there) */
+    __m128i tex = _mm_and_si128(_mm_castps_si128(near),
+                                _mm_and_si128(_mm_and_si128(_mm_cmpgt_epi32(ix, _mm_set1_epi32(-1)),
+                                                            _mm_cmplt_epi32(ix, _mm_set1_epi32(s->tex_w))),
+                                              _mm_and_si128(_mm_cmpgt_epi32(iy, _mm_set1_epi32(-1)),
+                                                            _mm_cmplt_epi32(iy, _mm_set1_epi32(s->tex_h)))));
+    int tm = _mm_movemask_ps(_mm_castsi128_ps(tex));
     int32_t vx[4], vy[4];
     _mm_storeu_si128((__m128i *)vx, ix);
     _mm_storeu_si128((__m128i *)vy, iy);
-    int nm = _mm_movemask_ps(near), fm = _mm_movemask_ps(floor_), n_room = 0;
-    unsigned tw = (unsigned)s->tex_w, th = (unsigned)s->tex_h;
+    if (tm == 0xf) { /* all four on the carpet */
+        for (int k = 0; k < 4; k++) {
+            room[k] = 0;
+            crow[i + k] = s->tex_code[s->tex[vy[k] * RENDER_TEX_MAX_W + vx[k]]];
+        }
+        return 0;
+    }
+    int fm = _mm_movemask_ps(floor_), n_room = 0;
     for (int k = 0; k < 4; k++) {
         room[k] = 0;
-        if ((nm >> k & 1) && (unsigned)vx[k] < tw && (unsigned)vy[k] < th) {
-            crow[i + k] = s->tex_code[s->tex[(unsigned)vy[k] * RENDER_TEX_MAX_W + (unsigned)vx[k]]];
+        if (tm >> k & 1) {
+            crow[i + k] = s->tex_code[s->tex[vy[k] * RENDER_TEX_MAX_W + vx[k]]];
         } else if (fm >> k & 1) {
             crow[i + k] = RENDER_CODE(RENDER_MAT_FLOOR, 0);
         } else {
