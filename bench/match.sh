@@ -29,6 +29,25 @@ for n in 2 3; do
     "cognition_ms_per_s=$(ms "$cpu" "$cs" "$sim") score=$(field "$line" score) falls=$(field "$line" falls)" \
     "crashes=$(field "$line" crashes)"
 done
+# Repeatable on a shared machine: instructions (callgrind) of the first
+# MATCH_BENCH_CALLGRIND_S (default 30; 0: skip) simulated seconds of the
+# 2 v 2 match, per simulated second and per camera frame (15 per second and
+# robot; nobody is removed that early).
+CG=${MATCH_BENCH_CALLGRIND_S:-30}
+if [ "$CG" != 0 ] && command -v valgrind >/dev/null; then
+  out=$(mktemp "$O/tmp/callgrind.XXXXXX")
+  valgrind --tool=callgrind --callgrind-out-file="$out" "$O/bin/cerberus-sim" --scenario match --seed 5001 \
+    --duration "$CG" --quiet >/dev/null 2>&1
+  ann=$(callgrind_annotate --inclusive=yes "$out" 2>/dev/null)
+  rm -f "$out"
+  incl() { echo "$ann" | awk -v f=":$1 " '$0 ~ f && $0 ~ /\[/ {gsub(",", "", $1); print $1; exit}'; }
+  total=$(echo "$ann" | awk '/PROGRAM TOTALS/ {gsub(",", "", $1); print $1; exit}')
+  render=$(incl render_frame_render) physics=$(incl physics_step) cognition=$(incl cb_player_cognition)
+  per() { awk -v a="${1:-0}" -v b="$2" 'BEGIN { printf "%.0f", a / b }'; }
+  echo "bench: name=match_2v2_instr sim_s=$CG instr_per_sim_s=$(per "$total" "$CG")" \
+    "physics_per_sim_s=$(per "$physics" "$CG") render_per_sim_s=$(per "$render" "$CG")" \
+    "cognition_per_sim_s=$(per "$cognition" "$CG") render_per_frame=$(per "$render" $((CG * 60)))"
+fi
 t=$("$O/bin/cerberus-sim" --scenario tournament --games "$GAMES" --half-minutes "$SHORT" --seed 6000 --jobs 1 | grep '^result: ')
 echo "bench: name=match_robustness games=$GAMES half_minutes=$SHORT crashes=$(field "$t" crashes)" \
   "stuck=$(field "$t" stuck) ball_lost=$(field "$t" ball_lost) falls=$(field "$t" falls)"

@@ -22,9 +22,10 @@
  * by row: along a row the ray direction is linear in u, so the ground point
  * costs one division per pixel. Rays that miss the carpet go to the room: a
  * floor and walls around the field (class none). Goals, ball and robots are
- * primitives (sphere, cylinder, box) ray-cast only inside their projected
- * bounds, with a per-pixel depth among them (the camera is above the carpet,
- * so the carpet never hides them). A final pass turns materials into YUV with
+ * primitives (sphere, cylinder, box) ray-cast only inside each row's span of
+ * their box's projection (clipped to the camera's front), with a per-pixel
+ * depth among them (the camera is above the carpet, so the carpet never
+ * hides them). A final pass turns materials into YUV with
  * the realism knobs (render_realism) and packs YUYV.
  *
  * Colours (YUV, full range) measured on the B-Human 2009 Nao frames in
@@ -44,10 +45,11 @@
  * in the corners, 15 ms exposure. render.c's material table holds them.
  *
  * Speed: `cerberus-render --bench N` (bench/render.sh). The per-span ground
- * setup, the carpet texel lookups, plain wall spans, shading (with the
- * per-frame luma table) and the visible-pixel counts have SSE2 paths doing
- * the same IEEE float and integer operations as the C fallback (build with
- * -DRENDER_NO_SIMD), so both give byte-identical frames. */
+ * setup, the carpet texel lookups, the exact per-pixel ground and wall
+ * paths, plain wall spans, shading (with the per-frame luma table) and the
+ * visible-pixel counts have SSE2 paths doing the same IEEE float and integer
+ * operations as the C fallback (build with -DRENDER_NO_SIMD), so both give
+ * byte-identical frames. */
 #ifndef CB_RENDER_H
 #define CB_RENDER_H
 

@@ -147,9 +147,13 @@ struct sim_world {
     cb_time_us now;
     uint64_t cycles;
     int substeps;
-    /* Profiling (set profile = 1): CPU seconds spent in each part. */
+    /* Profiling (set profile = 1): CPU seconds spent in each part, read at
+     * each part's end only (the thread CPU clock is a system call): physics
+     * (the ODE steps), camera (the camera hook's rendering), cognition
+     * (cb_player_cognition after the frame), motion (cb_player_motion with
+     * the simulated robot's sensors and servos). */
     int profile;
-    double cpu_physics_s, cpu_cognition_s, cpu_motion_s;
+    double cpu_physics_s, cpu_camera_s, cpu_cognition_s, cpu_motion_s;
 };
 
 /* The field itself is the core's cb_field_2008 (include/cb/field.h), which

@@ -1,19 +1,10 @@
 /* The robots' cameras (sim_camera.h). */
-#define _POSIX_C_SOURCE 199309L
 #include "sim_camera.h"
 
 #include <string.h>
-#include <time.h>
 
 #include "cb/field.h"
 #include "render_sim.h"
-
-static double cpu_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 int sim_camera_init(struct sim_camera *c, int width, const struct render_realism *realism, uint64_t seed)
 {
@@ -32,7 +23,6 @@ int sim_camera_init(struct sim_camera *c, int width, const struct render_realism
     c->bodies = 1;
     c->off = NULL;
     c->off_ctx = NULL;
-    c->cpu_s = 0.0;
     renderer_init(&c->renderer[0], &r, seed);
     render_scene_init(&c->scene, &cb_field_2008, seed);
     return 0;
@@ -84,7 +74,6 @@ int sim_camera_frame(void *ctx, const struct sim_world *w, int r, struct cb_imag
         return -1;
     const struct cb_camera_params *p = &w->robots[r].player.config.camera;
     struct renderer *rd = &c->renderer[c->per_robot ? r : 0];
-    double t0 = cpu_now();
     int rc;
     if (c->bodies) {
         rc = render_sim_view(rd, &c->scene, w, r, p, c->width, &c->frame);
@@ -94,7 +83,6 @@ int sim_camera_frame(void *ctx, const struct sim_world *w, int r, struct cb_imag
                  ? -1
                  : render_frame_render(rd, &c->scene, &cam, &c->frame);
     }
-    c->cpu_s += cpu_now() - t0;
     if (rc != 0)
         return -1;
     c->last_robot = r;

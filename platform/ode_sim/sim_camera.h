@@ -27,7 +27,6 @@ struct sim_camera {
                                        * 0: the others as simple robots at their torso poses, the viewer unseen */
     int (*off)(const void *ctx, int r); /* 1 when robot r's camera is off (it gets no frame); NULL: never */
     const void *off_ctx;
-    double cpu_s;                     /* s, process CPU time spent rendering */
     uint32_t frames[CB_MAX_ROBOTS];   /* frames rendered per robot */
     uint64_t rendered;                /* frames rendered in all */
 };

@@ -495,9 +495,8 @@ int sim_match_run(const struct sim_match_args *a, struct sim_match_result *res, 
     res->rtf = res->wall_s > 0 ? res->sim_s / res->wall_s : 0;
     res->cpu_rtf = res->cpu_s > 0 ? res->sim_s / res->cpu_s : 0;
     if (res->cpu_s > 0) {
-        /* Disjoint: sim_world_cycle starts cognition's clock after the
-         * camera hook has rendered the frame. */
-        res->render_share = m->camera.cpu_s / res->cpu_s;
+        /* Disjoint parts: sim_world_cycle charges each at its end (sim.h). */
+        res->render_share = w->cpu_camera_s / res->cpu_s;
         res->physics_share = w->cpu_physics_s / res->cpu_s;
         res->cognition_share = w->cpu_cognition_s / res->cpu_s;
         res->motion_share = w->cpu_motion_s / res->cpu_s;

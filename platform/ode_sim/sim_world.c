@@ -843,8 +843,19 @@ int sim_world_advance(struct sim_world *w, cb_time_us dt_us)
     return 0;
 }
 
+/* With profiling: the CPU time since *t goes to *part, and *t moves on. */
+static void charge(const struct sim_world *w, double *t, double *part)
+{
+    if (!w->profile)
+        return;
+    double now = cpu_now();
+    *part += now - *t;
+    *t = now;
+}
+
 void sim_world_cycle(struct sim_world *w)
 {
+    double t = w->profile ? cpu_now() : 0.0;
     for (int r = 0; r < w->n_robots; r++) {
         struct sim_robot *rb = &w->robots[r];
         sim_robot_sense(w, r, SIM_CYCLE_US);
@@ -852,28 +863,24 @@ void sim_world_cycle(struct sim_world *w)
             struct cb_image img;
             memset(&img, 0, sizeof img);
             img.stamp = w->now;
+            charge(w, &t, &w->cpu_motion_s); /* the sensors */
             if (!w->camera || w->camera(w->camera_ctx, w, r, &img) != 0)
                 img.yuyv = NULL; /* no camera: cognition runs on "no frame" */
-            double t0 = w->profile ? cpu_now() : 0.0;
+            charge(w, &t, &w->cpu_camera_s);
             cb_player_cognition(&rb->player, &img, &rb->sensors, w->now);
-            if (w->profile)
-                w->cpu_cognition_s += cpu_now() - t0;
+            charge(w, &t, &w->cpu_cognition_s);
         }
         if (rb->request_on) {
             rb->player.exchange.request = rb->request;
             rb->player.exchange.request.stamp = w->now;
         }
-        double t0 = w->profile ? cpu_now() : 0.0;
         cb_player_motion(&rb->player, &rb->sensors, w->now, &rb->act);
-        if (w->profile)
-            w->cpu_motion_s += cpu_now() - t0;
         take_commands(w, rb, SIM_CYCLE_US);
+        charge(w, &t, &w->cpu_motion_s);
     }
-    double t0 = w->profile ? cpu_now() : 0.0;
     for (int s = 0; s < w->substeps; s++)
         physics_step(w);
-    if (w->profile)
-        w->cpu_physics_s += cpu_now() - t0;
+    charge(w, &t, &w->cpu_physics_s);
     w->now += SIM_CYCLE_US;
     w->cycles++;
     update_falls(w);

@@ -75,7 +75,8 @@ static int robot_off(const void *ctx, int r)
 
 /* The match's camera: robot 1's camera is off, so it gets no frame and sees
  * no ball; robot 0 sees the ball 2 m ahead as with the full bodies, its
- * frame without the ground truth; the frames and the CPU time are counted. */
+ * frame without the ground truth; the frames are counted, and the world's
+ * profile charges rendering, cognition and physics. */
 static void test_match_camera_off_robot_and_no_truth(void **state)
 {
     (void)state;
@@ -95,13 +96,14 @@ static void test_match_camera_off_robot_and_no_truth(void **state)
     assert_int_equal(sim_camera_init_match(&camera, 300, NULL, 7, 0, robot_off, &off), -1);
     assert_int_equal(sim_camera_init_match(&camera, 320, NULL, 7, 0, robot_off, &off), 0);
     sim_world_set_camera(&world, &camera);
+    world.profile = 1;
     for (int c = 0; c < 20; c++)
         sim_world_cycle(&world);
     assert_int_equal(camera.frames[0], 3);
     assert_int_equal(camera.frames[1], 0);
     assert_int_equal(camera.rendered, 3);
     assert_int_equal(camera.frame.n_objects, 0);
-    assert_true(camera.cpu_s > 0.0);
+    assert_true(world.cpu_camera_s > 0.0 && world.cpu_cognition_s > 0.0 && world.cpu_physics_s > 0.0);
     const struct cb_percepts *pc = &world.robots[0].player.robot.percepts;
     assert_int_equal(pc->n_balls, 1);
     assert_true(fabsf(pc->balls[0].dist - 2.0f) < 0.2f);
