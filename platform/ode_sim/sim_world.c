@@ -856,10 +856,11 @@ static void charge(const struct sim_world *w, double *t, double *part)
 void sim_world_cycle(struct sim_world *w)
 {
     double t = w->profile ? cpu_now() : 0.0;
+    int frame = sim_world_frame_cycle(w->cycles);
     for (int r = 0; r < w->n_robots; r++) {
         struct sim_robot *rb = &w->robots[r];
         sim_robot_sense(w, r, SIM_CYCLE_US);
-        if (sim_world_frame_cycle(w->cycles)) {
+        if (frame) {
             struct cb_image img;
             memset(&img, 0, sizeof img);
             img.stamp = w->now;
@@ -876,8 +877,11 @@ void sim_world_cycle(struct sim_world *w)
         }
         cb_player_motion(&rb->player, &rb->sensors, w->now, &rb->act);
         take_commands(w, rb, SIM_CYCLE_US);
-        charge(w, &t, &w->cpu_motion_s);
+        if (frame)
+            charge(w, &t, &w->cpu_motion_s);
     }
+    if (!frame)
+        charge(w, &t, &w->cpu_motion_s); /* every robot's motion at once */
     for (int s = 0; s < w->substeps; s++)
         physics_step(w);
     charge(w, &t, &w->cpu_physics_s);
