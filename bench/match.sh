@@ -32,7 +32,7 @@ done
 # Repeatable on a shared machine: instructions (callgrind) of the first
 # MATCH_BENCH_CALLGRIND_S (default 30; 0: skip) simulated seconds of the
 # 2 v 2 match, per simulated second and per camera frame (15 per second and
-# robot; nobody is removed that early).
+# robot; nobody is removed that early); render = the camera hook.
 CG=${MATCH_BENCH_CALLGRIND_S:-30}
 if [ "$CG" != 0 ] && command -v valgrind >/dev/null; then
   out=$(mktemp "$O/tmp/callgrind.XXXXXX")
@@ -40,9 +40,14 @@ if [ "$CG" != 0 ] && command -v valgrind >/dev/null; then
     --duration "$CG" --quiet >/dev/null 2>&1
   ann=$(callgrind_annotate --inclusive=yes "$out" 2>/dev/null)
   rm -f "$out"
-  incl() { echo "$ann" | awk -v f=":$1 " '$0 ~ f && $0 ~ /\[/ {gsub(",", "", $1); print $1; exit}'; }
+  # a function's inclusive count: the largest of its lines (callgrind_annotate
+  # lists it per source path, with and without the inlined intrinsics)
+  incl() {
+    echo "$ann" | awk -v f="$1" '{ for (i = 2; i <= NF; i++) if ($i ~ (":" f "$")) { n = $1; gsub(",", "", n);
+      if (n + 0 > m) m = n + 0 } } END { printf "%.0f\n", m }'
+  }
   total=$(echo "$ann" | awk '/PROGRAM TOTALS/ {gsub(",", "", $1); print $1; exit}')
-  render=$(incl render_frame_render) physics=$(incl physics_step) cognition=$(incl cb_player_cognition)
+  render=$(incl sim_camera_frame) physics=$(incl physics_step) cognition=$(incl cb_player_cognition)
   per() { awk -v a="${1:-0}" -v b="$2" 'BEGIN { printf "%.0f", a / b }'; }
   echo "bench: name=match_2v2_instr sim_s=$CG instr_per_sim_s=$(per "$total" "$CG")" \
     "physics_per_sim_s=$(per "$physics" "$CG") render_per_sim_s=$(per "$render" "$CG")" \
