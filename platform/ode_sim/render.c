@@ -425,6 +425,8 @@ void render_realism_default(struct render_realism *r)
 void renderer_init(struct renderer *r, const struct render_realism *realism, uint64_t seed)
 {
     r->realism = *realism;
+    r->exhaustive = 0;
+    r->truth = 1;
     r->noise_scaled_y = r->noise_scaled_uv = -1.0f;
     cb_rng_seed(&r->rng, seed, 4);
     for (int i = 0; i < RENDER_NOISE_TABLE; i++)
@@ -528,6 +530,87 @@ static void wall_fill(uint16_t *crow, int i0, int i1, int32_t pq, int32_t dpq, i
         crow[i] = RENDER_CODE(RENDER_MAT_WALL, ((pq & 0xffff) < WALL_JOINT ? -35 : -5) + (zq >> 16));
 }
 
+#if defined(__SSE2__) && !defined(RENDER_NO_SIMD)
+/* wall_at and wall_material for the rays a + k b of pixels k in [i, i1),
+ * four at a time (i1 - i a multiple of 4): the same IEEE float operations in
+ * the same order and the same truncations (cvttps2dq is C's (int) for these
+ * in-range values), so the same codes. Room pixels only, or all when all. */
+static void walls_exact(const struct render_scene *s, struct cb_vec3 c, struct cb_vec3 a, struct cb_vec3 b, int i,
+                        int i1, const uint8_t *room, int all, uint16_t *crow)
+{
+    const __m128 sign = _mm_set1_ps(-0.0f), tiny = _mm_set1_ps(1e-9f), zero = _mm_setzero_ps();
+    const __m128 ax = _mm_set1_ps(a.x), ay = _mm_set1_ps(a.y), az = _mm_set1_ps(a.z);
+    const __m128 bx = _mm_set1_ps(b.x), by = _mm_set1_ps(b.y), bz = _mm_set1_ps(b.z);
+    const __m128 cx = _mm_set1_ps(c.x), cy = _mm_set1_ps(c.y), cz = _mm_set1_ps(c.z), one = _mm_set1_ps(1.0f);
+    const __m128 rxp = _mm_set1_ps(s->room_x), rxn = _mm_set1_ps(-s->room_x);
+    const __m128 ryp = _mm_set1_ps(s->room_y), ryn = _mm_set1_ps(-s->room_y);
+    const __m128 wh = _mm_set1_ps(s->wall_height), c09 = _mm_set1_ps(0.9f), c28 = _mm_set1_ps(2.8f);
+    const __m128 c008 = _mm_set1_ps(0.08f), c12 = _mm_set1_ps(12.0f), c64 = _mm_set1_ps(64.0f);
+    const __m128 c6 = _mm_set1_ps(6.0f), cpan = _mm_set1_ps(1.0f / 1.2f), c002 = _mm_set1_ps(0.02f);
+    const __m128i lo = _mm_set1_epi32(0xff), m35 = _mm_set1_epi32(-35), m5 = _mm_set1_epi32(-5);
+    const __m128i mw = _mm_set1_epi32(RENDER_MAT_WALL << 8), mc = _mm_set1_epi32(RENDER_MAT_CURTAIN << 8);
+    const __m128i cf = _mm_set1_epi32((int)RENDER_CODE(RENDER_MAT_FLOOR, -20));
+    const __m128i ce = _mm_set1_epi32((int)RENDER_CODE(RENDER_MAT_CEILING, 0));
+    const __m128 four = _mm_set1_ps(4.0f);
+    __m128 fi = _mm_add_ps(_mm_set1_ps((float)i), _mm_set_ps(3.0f, 2.0f, 1.0f, 0.0f)); /* exact: small integers */
+    int i0 = i;
+    for (; i < i1; i += 4, fi = _mm_add_ps(fi, four)) {
+        __m128 dx = _mm_add_ps(ax, _mm_mul_ps(fi, bx));
+        __m128 dy = _mm_add_ps(ay, _mm_mul_ps(fi, by));
+        __m128 dz = _mm_add_ps(az, _mm_mul_ps(fi, bz));
+        __m128 bigx = _mm_cmpgt_ps(_mm_andnot_ps(sign, dx), tiny), bigy = _mm_cmpgt_ps(_mm_andnot_ps(sign, dy), tiny);
+        __m128 adx = _mm_or_ps(_mm_and_ps(bigx, dx), _mm_andnot_ps(bigx, tiny));
+        __m128 ady = _mm_or_ps(_mm_and_ps(bigy, dy), _mm_andnot_ps(bigy, tiny));
+        __m128 inv = _mm_div_ps(one, _mm_mul_ps(adx, ady));
+        __m128 px = _mm_cmpgt_ps(adx, zero), py = _mm_cmpgt_ps(ady, zero);
+        __m128 rx = _mm_or_ps(_mm_and_ps(px, rxp), _mm_andnot_ps(px, rxn));
+        __m128 ry = _mm_or_ps(_mm_and_ps(py, ryp), _mm_andnot_ps(py, ryn));
+        __m128 tx = _mm_mul_ps(_mm_mul_ps(_mm_sub_ps(rx, cx), ady), inv);
+        __m128 ty = _mm_mul_ps(_mm_mul_ps(_mm_sub_ps(ry, cy), adx), inv);
+        __m128 onx = _mm_cmplt_ps(tx, ty); /* an x wall (0 or 1) */
+        __m128 t = _mm_or_ps(_mm_and_ps(onx, tx), _mm_andnot_ps(onx, ty));
+        __m128 alx = _mm_add_ps(cy, _mm_mul_ps(tx, dy)), aly = _mm_add_ps(cx, _mm_mul_ps(ty, dx));
+        __m128 along = _mm_or_ps(_mm_and_ps(onx, alx), _mm_andnot_ps(onx, aly));
+        __m128 z = _mm_add_ps(cz, _mm_mul_ps(t, dz));
+        __m128 wall1 = _mm_andnot_ps(px, onx); /* wall 1: an x wall with dx not > 0 */
+        __m128 ceiling = _mm_cmpgt_ps(z, wh);
+        __m128 curtain = _mm_and_ps(wall1, _mm_and_ps(_mm_cmpgt_ps(along, c09), _mm_cmplt_ps(along, c28)));
+        /* wall_material's precedence: ceiling, curtain, floor, wall (the
+         * curtain's and the panels' codes only where some lane needs them) */
+        __m128i r = ce;
+        if (_mm_movemask_ps(ceiling) != 0xf) {
+            __m128 floor_ = _mm_cmplt_ps(z, c008);
+            __m128 pan = _mm_add_ps(_mm_mul_ps(along, cpan), c64);
+            __m128i joint = _mm_castps_si128(_mm_cmplt_ps(_mm_sub_ps(pan, _mm_cvtepi32_ps(_mm_cvttps_epi32(pan))), c002));
+            __m128i jsh = _mm_or_si128(_mm_and_si128(joint, m35), _mm_andnot_si128(joint, m5));
+            __m128i sw = _mm_add_epi32(jsh, _mm_cvttps_epi32(_mm_mul_ps(z, c6)));
+            __m128i cw = _mm_or_si128(mw, _mm_and_si128(sw, lo));
+            __m128i m = _mm_castps_si128(floor_);
+            r = _mm_or_si128(_mm_and_si128(m, cf), _mm_andnot_si128(m, cw));
+            if (_mm_movemask_ps(curtain)) {
+                __m128 fold = _mm_add_ps(_mm_mul_ps(along, c12), c64);
+                __m128 ffr = _mm_sub_ps(_mm_mul_ps(c12, _mm_sub_ps(fold, _mm_cvtepi32_ps(_mm_cvttps_epi32(fold)))), c6);
+                __m128i cc = _mm_or_si128(mc, _mm_and_si128(_mm_cvttps_epi32(ffr), lo));
+                m = _mm_castps_si128(curtain);
+                r = _mm_or_si128(_mm_and_si128(m, cc), _mm_andnot_si128(m, r));
+            }
+            m = _mm_castps_si128(ceiling);
+            r = _mm_or_si128(_mm_and_si128(m, ce), _mm_andnot_si128(m, r));
+        }
+        __m128i codes = _mm_packs_epi32(r, r); /* codes < 0x8000 */
+        if (all) {
+            _mm_storel_epi64((__m128i *)(crow + i), codes);
+        } else {
+            uint16_t q[8];
+            _mm_storeu_si128((__m128i *)q, codes);
+            for (int k = 0; k < 4; k++)
+                if (room[i + k - i0])
+                    crow[i + k] = q[k];
+        }
+    }
+}
+#endif
+
 /* Room pixels [i0, i1) of a row whose rays are a + i b and do not land on
  * the carpet or the floor (room[] flags them): the wall hit interpolated
  * between exact ends when both ends see the same wall from about the same
@@ -563,7 +646,14 @@ static void room_span(const struct render_scene *s, struct cb_vec3 c, struct cb_
                 crow[i] = wall_material(s, h0.wall, al, z);
         return;
     }
-    for (int i = i0; i < i1; i++)
+    int i = i0;
+#if defined(__SSE2__) && !defined(RENDER_NO_SIMD)
+    i = i0 + ((i1 - i0) & ~3);
+    walls_exact(s, c, a, b, i0, i, room, all, crow);
+#else
+    (void)all;
+#endif
+    for (; i < i1; i++)
         if (room[i - i0]) {
             struct wall_hit h = wall_at(s, c, a.x + (float)i * b.x, a.y + (float)i * b.y, a.z + (float)i * b.z);
             crow[i] = wall_material(s, h.wall, h.along, h.z);
@@ -686,6 +776,72 @@ static void spans_setup(struct ground_spans *g, struct cb_vec3 a, struct cb_vec3
         span_setup(g, k, a, b, kz, ox, oy);
 }
 
+/* The ground's constants in texels (draw_ground). */
+struct ground_consts {
+    float ox, oy, kz;     /* camera position; -height */
+    float twf, thf;       /* texture size */
+    float rx0, rx1, ry0, ry1; /* the floor between the carpet and the walls */
+};
+
+#if defined(__SSE2__) && !defined(RENDER_NO_SIMD)
+/* draw_ground's exact per-pixel path for the rays a + k b of pixels
+ * k = i .. i + 3: the same IEEE float operations and truncations, carpet and
+ * floor codes into crow, room[k - i] set where the ray goes to the walls.
+ * Returns how many do. */
+static int ground_exact4(const struct render_scene *s, const struct ground_consts *g, struct cb_vec3 a,
+                         struct cb_vec3 b, int i, uint16_t *crow, uint8_t *room)
+{
+    __m128 fi = _mm_add_ps(_mm_set1_ps((float)i), _mm_set_ps(3.0f, 2.0f, 1.0f, 0.0f));
+    __m128 dx = _mm_add_ps(_mm_set1_ps(a.x), _mm_mul_ps(fi, _mm_set1_ps(b.x)));
+    __m128 dy = _mm_add_ps(_mm_set1_ps(a.y), _mm_mul_ps(fi, _mm_set1_ps(b.y)));
+    __m128 dz = _mm_add_ps(_mm_set1_ps(a.z), _mm_mul_ps(fi, _mm_set1_ps(b.z)));
+    __m128 down = _mm_cmplt_ps(dz, _mm_setzero_ps());
+    __m128 t = _mm_div_ps(_mm_set1_ps(g->kz), _mm_or_ps(_mm_and_ps(down, dz), _mm_andnot_ps(down, _mm_set1_ps(-1.0f))));
+    __m128 fx = _mm_add_ps(_mm_set1_ps(g->ox), _mm_mul_ps(t, dx));
+    __m128 fy = _mm_add_ps(_mm_set1_ps(g->oy), _mm_mul_ps(t, dy));
+    const __m128 m1 = _mm_set1_ps(-1.0f), one = _mm_set1_ps(1.0f);
+    __m128 near = _mm_and_ps(_mm_and_ps(_mm_cmpgt_ps(fx, m1), _mm_cmplt_ps(fx, _mm_set1_ps(g->twf))),
+                             _mm_and_ps(_mm_cmpgt_ps(fy, m1), _mm_cmplt_ps(fy, _mm_set1_ps(g->thf))));
+    near = _mm_and_ps(near, down);
+    /* near: fx + 1 in (0, tw + 1), so the conversion is in range; elsewhere 0 */
+    __m128i ix = _mm_sub_epi32(_mm_cvttps_epi32(_mm_and_ps(near, _mm_add_ps(fx, one))), _mm_set1_epi32(1));
+    __m128i iy = _mm_sub_epi32(_mm_cvttps_epi32(_mm_and_ps(near, _mm_add_ps(fy, one))), _mm_set1_epi32(1));
+    __m128 floor_ = _mm_and_ps(_mm_and_ps(_mm_cmpgt_ps(fx, _mm_set1_ps(g->rx0)), _mm_cmplt_ps(fx, _mm_set1_ps(g->rx1))),
+                               _mm_and_ps(_mm_cmpgt_ps(fy, _mm_set1_ps(g->ry0)), _mm_cmplt_ps(fy, _mm_set1_ps(g->ry1))));
+    floor_ = _mm_and_ps(floor_, down);
+    /* on the texture: near and 0 <= ix < tw, 0 <= iy < th (ix, iy >= -1 there) */
+    __m128i tex = _mm_and_si128(_mm_castps_si128(near),
+                                _mm_and_si128(_mm_and_si128(_mm_cmpgt_epi32(ix, _mm_set1_epi32(-1)),
+                                                            _mm_cmplt_epi32(ix, _mm_set1_epi32(s->tex_w))),
+                                              _mm_and_si128(_mm_cmpgt_epi32(iy, _mm_set1_epi32(-1)),
+                                                            _mm_cmplt_epi32(iy, _mm_set1_epi32(s->tex_h)))));
+    int tm = _mm_movemask_ps(_mm_castsi128_ps(tex));
+    int32_t vx[4], vy[4];
+    _mm_storeu_si128((__m128i *)vx, ix);
+    _mm_storeu_si128((__m128i *)vy, iy);
+    if (tm == 0xf) { /* all four on the carpet */
+        for (int k = 0; k < 4; k++) {
+            room[k] = 0;
+            crow[i + k] = s->tex_code[s->tex[vy[k] * RENDER_TEX_MAX_W + vx[k]]];
+        }
+        return 0;
+    }
+    int fm = _mm_movemask_ps(floor_), n_room = 0;
+    for (int k = 0; k < 4; k++) {
+        room[k] = 0;
+        if (tm >> k & 1) {
+            crow[i + k] = s->tex_code[s->tex[vy[k] * RENDER_TEX_MAX_W + vx[k]]];
+        } else if (fm >> k & 1) {
+            crow[i + k] = RENDER_CODE(RENDER_MAT_FLOOR, 0);
+        } else {
+            room[k] = 1;
+            n_room++;
+        }
+    }
+    return n_room;
+}
+#endif
+
 static void draw_ground(const struct render_scene *s, const struct render_camera *c, const struct ray_rows *rr,
                         struct render_frame *out)
 {
@@ -701,6 +857,10 @@ static void draw_ground(const struct render_scene *s, const struct render_camera
     /* The floor between the carpet and the walls, in texels. */
     float rx0 = (-s->room_x - s->tex_x0) * inv, rx1 = (s->room_x - s->tex_x0) * inv;
     float ry0 = (-s->room_y - s->tex_y0) * inv, ry1 = (s->room_y - s->tex_y0) * inv;
+    const struct ground_consts gx = {ox, oy, kz, twf, thf, rx0, rx1, ry0, ry1};
+#if !defined(__SSE2__) || defined(RENDER_NO_SIMD)
+    (void)gx;
+#endif
     struct ground_spans g;
     g.n = (w + 15) / 16;
     for (int k = 0; k < g.n; k++) {
@@ -759,7 +919,12 @@ static void draw_ground(const struct render_scene *s, const struct render_camera
                     }
                 }
             } else {
-                for (int i = i0; i < i1; i++) {
+                int i = i0;
+#if defined(__SSE2__) && !defined(RENDER_NO_SIMD)
+                for (; i + 4 <= i1; i += 4)
+                    n_room += ground_exact4(s, &gx, a, rr->b, i, crow, room + (i - i0));
+#endif
+                for (; i < i1; i++) {
                     float dx = a.x + (float)i * bx, dy = a.y + (float)i * by, dz = a.z + (float)i * bz;
                     room[i - i0] = 0;
                     if (dz < 0.0f) {
@@ -790,9 +955,61 @@ static void draw_ground(const struct render_scene *s, const struct render_camera
     }
 }
 
-/* Image bounds of solid p: 0 when it cannot be seen, else [i0, i1) x [j0, j1). */
-static int prim_bounds(const struct render_prim *p, const struct render_camera *c, int *i0, int *i1, int *j0,
-                       int *j1)
+/* Which pixels of each row a solid may cover: its box (the solid's local
+ * extents) clipped to the camera's front, projected; the projection of a
+ * convex polytope is the convex hull of its projected edges, so a row's
+ * pixels lie between the leftmost and rightmost crossing of those edges
+ * with the row's centre line. Every pixel whose ray meets the solid has its
+ * centre inside, up to float rounding, which the 1 px margin on every side
+ * covers: the per-pixel ray tests inside decide, so the image is that of
+ * testing the whole bounding rectangle, without the rows' empty parts. */
+struct prim_rows {
+    int j0, j1;                   /* rows [j0, j1) */
+    int i0, i1;                   /* columns: the union of the rows' spans */
+    int lo[RENDER_MAX_HEIGHT];    /* row j: pixels [lo[j], hi[j]) */
+    int hi[RENDER_MAX_HEIGHT];
+    float fl[RENDER_MAX_HEIGHT];  /* px: row j's leftmost and rightmost edge crossing */
+    float fh[RENDER_MAX_HEIGHT];
+};
+
+#define PRIM_NEAR 0.01f /* m: box corners closer to the camera plane count as behind it */
+
+/* The image point of camera-frame point q (q.x > 0). */
+static void project_cam(const struct render_camera *c, struct cb_vec3 q, float *u, float *v)
+{
+    *u = 0.5f * (float)c->width - c->focal_px * q.y / q.x;
+    *v = 0.5f * (float)c->height - c->focal_px * q.z / q.x;
+}
+
+/* Widens the rows' spans of pr by segment (ua, va)-(ub, vb) (px): each row
+ * whose centre line is within 1 px of it takes the segment's point nearest
+ * that line. fl, fh: the h rows' extents (px). */
+static void rows_add_segment(float *fl, float *fh, int h, float ua, float va, float ub, float vb)
+{
+    if (va > vb) {
+        float t = ua;
+        ua = ub, ub = t;
+        t = va;
+        va = vb, vb = t;
+    }
+    float j0f = clampf(ceilf(va - 1.5f), 0.0f, (float)h), j1f = clampf(floorf(vb + 0.5f) + 1.0f, 0.0f, (float)h);
+    float dv = vb - va, k = dv > 1e-6f ? (ub - ua) / dv : 0.0f;
+    for (int j = (int)j0f; j < (int)j1f; j++) {
+        float y = clampf((float)j + 0.5f, va, vb);
+        float x = dv > 1e-6f ? ua + (y - va) * k : ua;
+        float x2 = dv > 1e-6f ? x : ub;
+        fl[j] = min2f(fl[j], min2f(x, x2));
+        fh[j] = max2f(fh[j], max2f(x, x2));
+    }
+}
+
+static void rows_whole(const struct render_camera *c, struct prim_rows *pr);
+
+/* The rows of solid p: 0 when it cannot be seen, else pr filled. A solid
+ * with no box corner in front of the camera is not drawn; one reaching
+ * within PRIM_NEAR of the camera's centre is tested over the whole image
+ * (its pixels need not be inside the clipped box's projection). */
+static int prim_rows(const struct render_prim *p, const struct render_camera *c, struct prim_rows *pr)
 {
     float e[3];
     if (p->kind == RENDER_PRIM_SPHERE)
@@ -801,38 +1018,102 @@ static int prim_bounds(const struct render_prim *p, const struct render_camera *
         e[0] = e[1] = p->size[0], e[2] = p->size[1];
     else
         e[0] = p->size[0], e[1] = p->size[1], e[2] = p->size[2];
-    float umin = FLT_MAX, umax = -FLT_MAX, vmin = FLT_MAX, vmax = -FLT_MAX;
-    int front = 0, behind = 0;
-    const float near = 0.01f;
+    struct cb_vec3 q[8];
+    int front = 0;
     for (int k = 0; k < 8; k++) {
         struct cb_vec3 l = v3((k & 1) ? e[0] : -e[0], (k & 2) ? e[1] : -e[1], (k & 4) ? e[2] : -e[2]);
-        struct cb_vec3 wpt = cb_transform3_apply(&p->pose, l);
-        struct cb_vec3 q = mul_t(&c->pose.rot, cb_vec3_sub(wpt, c->pose.trans));
-        if (q.x > near) {
-            front++;
-            float u = 0.5f * (float)c->width - c->focal_px * q.y / q.x;
-            float v = 0.5f * (float)c->height - c->focal_px * q.z / q.x;
-            umin = u < umin ? u : umin, umax = u > umax ? u : umax;
-            vmin = v < vmin ? v : vmin, vmax = v > vmax ? v : vmax;
-        } else {
-            behind++;
-        }
+        q[k] = mul_t(&c->pose.rot, cb_vec3_sub(cb_transform3_apply(&p->pose, l), c->pose.trans));
+        front += q[k].x > PRIM_NEAR;
     }
     if (!front)
         return 0;
-    if (behind) {
-        umin = vmin = 0.0f;
-        umax = (float)c->width, vmax = (float)c->height;
+    int w = c->width, h = c->height;
+    if (front < 8) {
+        /* The camera's distance to the box (in the solid's frame) against the
+         * frustum's tip within PRIM_NEAR of the camera plane. */
+        struct cb_vec3 o = mul_t(&p->pose.rot, cb_vec3_sub(c->pose.trans, p->pose.trans));
+        float dx = fmaxf(fabsf(o.x) - e[0], 0.0f), dy = fmaxf(fabsf(o.y) - e[1], 0.0f), dz = fmaxf(fabsf(o.z) - e[2], 0.0f);
+        float tu = 0.5f * (float)w / c->focal_px, tv = 0.5f * (float)h / c->focal_px;
+        float tip2 = PRIM_NEAR * PRIM_NEAR * (1.0f + tu * tu + tv * tv) * 1.05f;
+        if (dx * dx + dy * dy + dz * dz <= tip2) {
+            rows_whole(c, pr);
+            return 1;
+        }
     }
-    *i0 = (int)clampf(floorf(umin) - 1.0f, 0.0f, (float)c->width);
-    *i1 = (int)clampf(ceilf(umax) + 1.0f, 0.0f, (float)c->width);
-    *j0 = (int)clampf(floorf(vmin) - 1.0f, 0.0f, (float)c->height);
-    *j1 = (int)clampf(ceilf(vmax) + 1.0f, 0.0f, (float)c->height);
-    return *i0 < *i1 && *j0 < *j1;
+    /* The 12 edges (corners differing in one bit), clipped to x >= PRIM_NEAR;
+     * where one crosses that plane, the crossing joins the near face. */
+    float cu[8], cv[8], su[24], sv[24], nu[12], nv[12];
+    int n_seg = 0, n_near = 0;
+    float umin = FLT_MAX, umax = -FLT_MAX, vmin = FLT_MAX, vmax = -FLT_MAX;
+    for (int k = 0; k < 8; k++)
+        if (q[k].x > PRIM_NEAR) {
+            project_cam(c, q[k], &cu[k], &cv[k]);
+            umin = min2f(umin, cu[k]), umax = max2f(umax, cu[k]);
+            vmin = min2f(vmin, cv[k]), vmax = max2f(vmax, cv[k]);
+        }
+    for (int a = 0; a < 8; a++)
+        for (int bit = 1; bit < 8; bit <<= 1) {
+            int b = a | bit;
+            if (b == a)
+                continue;
+            int fa = q[a].x > PRIM_NEAR, fb = q[b].x > PRIM_NEAR;
+            if (fa && fb) {
+                su[2 * n_seg] = cu[a], sv[2 * n_seg] = cv[a];
+                su[2 * n_seg + 1] = cu[b], sv[2 * n_seg + 1] = cv[b];
+                n_seg++;
+            } else if (fa || fb) {
+                int in = fa ? a : b, out = fa ? b : a;
+                float t = (q[in].x - PRIM_NEAR) / (q[in].x - q[out].x);
+                struct cb_vec3 x = cb_vec3_add(q[in], cb_vec3_scale(cb_vec3_sub(q[out], q[in]), t));
+                x.x = PRIM_NEAR;
+                project_cam(c, x, &nu[n_near], &nv[n_near]);
+                umin = min2f(umin, nu[n_near]), umax = max2f(umax, nu[n_near]);
+                vmin = min2f(vmin, nv[n_near]), vmax = max2f(vmax, nv[n_near]);
+                su[2 * n_seg] = cu[in], sv[2 * n_seg] = cv[in];
+                su[2 * n_seg + 1] = nu[n_near], sv[2 * n_seg + 1] = nv[n_near];
+                n_seg++, n_near++;
+            }
+        }
+    /* wholly beside, above or below the image (the margins as in the rows) */
+    if (umax < -2.0f || umin > (float)w + 2.0f || vmax < -2.0f || vmin > (float)h + 2.0f)
+        return 0;
+    float *fl = pr->fl, *fh = pr->fh;
+    for (int j = 0; j < h; j++)
+        fl[j] = FLT_MAX, fh[j] = -FLT_MAX;
+    for (int k = 0; k < n_seg; k++)
+        rows_add_segment(fl, fh, h, su[2 * k], sv[2 * k], su[2 * k + 1], sv[2 * k + 1]);
+    for (int a = 0; a < n_near; a++)
+        for (int b = a + 1; b < n_near; b++)
+            rows_add_segment(fl, fh, h, nu[a], nv[a], nu[b], nv[b]);
+    pr->j0 = h, pr->j1 = 0, pr->i0 = w, pr->i1 = 0;
+    for (int j = 0; j < h; j++) {
+        int lo = 0, hi = 0;
+        if (fl[j] <= fh[j]) {
+            /* pixel i's centre is i + 0.5: i in [lo - 0.5, hi - 0.5], 1 px more each side */
+            lo = (int)clampf(floorf(fl[j] - 0.5f) - 1.0f, 0.0f, (float)w);
+            hi = (int)clampf(ceilf(fh[j] - 0.5f) + 2.0f, 0.0f, (float)w);
+        }
+        pr->lo[j] = lo, pr->hi[j] = hi;
+        if (lo < hi) {
+            pr->j0 = j < pr->j0 ? j : pr->j0;
+            pr->j1 = j + 1;
+            pr->i0 = lo < pr->i0 ? lo : pr->i0;
+            pr->i1 = hi > pr->i1 ? hi : pr->i1;
+        }
+    }
+    return pr->j0 < pr->j1;
+}
+
+/* Every row whole, for the reference image (renderer.exhaustive). */
+static void rows_whole(const struct render_camera *c, struct prim_rows *pr)
+{
+    pr->j0 = 0, pr->j1 = c->height, pr->i0 = 0, pr->i1 = c->width;
+    for (int j = 0; j < c->height; j++)
+        pr->lo[j] = 0, pr->hi[j] = c->width;
 }
 
 static void draw_prims(const struct render_scene *s, const struct render_camera *c, const struct ray_rows *rr,
-                       struct render_frame *out, struct render_boxes *ob)
+                       struct render_frame *out, struct render_boxes *ob, int exhaustive)
 {
     const struct cb_vec3 light = {0.35f, 0.25f, 0.90f};
     int w = c->width;
@@ -840,11 +1121,14 @@ static void draw_prims(const struct render_scene *s, const struct render_camera 
         ob->i0[k] = ob->j0[k] = INT32_MAX;
         ob->i1[k] = ob->j1[k] = 0;
     }
+    struct prim_rows pr;
     for (int k = 0; k < s->n_prims; k++) {
         const struct render_prim *p = &s->prims[k];
-        int i0, i1, j0, j1;
-        if (!prim_bounds(p, c, &i0, &i1, &j0, &j1))
+        if (!prim_rows(p, c, &pr))
             continue;
+        if (exhaustive)
+            rows_whole(c, &pr);
+        int j0 = pr.j0, j1 = pr.j1;
         const struct cb_mat3 *R = &p->pose.rot;
         struct cb_vec3 o = mul_t(R, cb_vec3_sub(c->pose.trans, p->pose.trans));
         struct cb_vec3 bl = mul_t(R, rr->b);
@@ -895,12 +1179,15 @@ static void draw_prims(const struct render_scene *s, const struct render_camera 
         float zc = o.z > 0.0f ? hl : -hl, ncap = o.z > 0.0f ? 1.0f : -1.0f;
         const int kind = p->kind;
         for (int j = j0; j < j1; j++) {
+            int i0 = pr.lo[j], i1 = pr.hi[j];
+            if (i0 >= i1)
+                continue;
             struct cb_vec3 al = mul_t(R, cb_vec3_add(rr->a0, cb_vec3_scale(rr->dj, (float)j)));
             size_t row = (size_t)j * (size_t)w;
             int in = 0; /* solids are convex: their pixels in a row are one run */
-            struct cb_vec3 d = {al.x + (float)(i0 - 1) * bl.x, al.y + (float)(i0 - 1) * bl.y, al.z + (float)(i0 - 1) * bl.z};
             for (int i = i0; i < i1; i++) {
-                d.x += bl.x, d.y += bl.y, d.z += bl.z; /* the ray of pixel i */
+                /* the ray of pixel i, whatever span it is tested in */
+                struct cb_vec3 d = {al.x + (float)i * bl.x, al.y + (float)i * bl.y, al.z + (float)i * bl.z};
                 float t;
                 uint16_t code;
                 if (kind == RENDER_PRIM_BOX) {
@@ -1155,8 +1442,10 @@ static void shade_row_c(const struct render_shade *L, const uint16_t *code, uint
 {
     for (int i = i0; i < w; i += 2) {
         unsigned c0 = code[i], c1 = code[i + 1], m0 = c0 >> 8, m1 = c1 >> 8;
-        cls[i] = L->cls[m0];
-        cls[i + 1] = L->cls[m1];
+        if (cls) {
+            cls[i] = L->cls[m0];
+            cls[i + 1] = L->cls[m1];
+        }
         int32_t v0 = L->vrow - L->ucol[i], v1 = L->vrow - L->ucol[i + 1];
         int32_t y0 = shr4(sat_s16(mulhi16(L->ly[c0], v0) + L->yoff));
         int32_t y1 = shr4(sat_s16(mulhi16(L->ly[c1], v1) + L->yoff));
@@ -1169,13 +1458,14 @@ static void shade_row_c(const struct render_shade *L, const uint16_t *code, uint
     }
 }
 
-/* One row: materials -> classes and YUYV with noise (no blur). ny and nuv
- * point at this row's noise (w samples each; chroma: U at even, V at odd). */
+/* One row: materials -> classes (when truth) and YUYV with noise (no blur).
+ * ny and nuv point at this row's noise (w samples each; chroma: U at even, V
+ * at odd). */
 static void shade_row(const struct render_shade *L, struct render_frame *f, size_t row, int w, const int16_t *ny,
-                      const int16_t *nuv)
+                      const int16_t *nuv, int truth)
 {
     const uint16_t *code = f->code + row;
-    uint8_t *cls = f->classes + row, *dst = f->yuyv + 2 * row;
+    uint8_t *cls = truth ? f->classes + row : NULL, *dst = f->yuyv + 2 * row;
     int i = 0;
 #if defined(__SSE2__) && !defined(RENDER_NO_SIMD)
     const __m128i yoff = _mm_set1_epi16(L->yoff), coff = _mm_set1_epi16(L->coff), vr = _mm_set1_epi16(L->vrow);
@@ -1186,8 +1476,10 @@ static void shade_row(const struct render_shade *L, struct render_frame *f, size
         __m128i qv = _mm_or_si128(_mm_and_si128(_mm_srli_epi32(cv, 4), pair_hi), _mm_srli_epi32(cv, 24));
         unsigned q0 = (unsigned)_mm_cvtsi128_si32(qv), q1 = (unsigned)_mm_extract_epi16(qv, 2);
         unsigned q2 = (unsigned)_mm_extract_epi16(qv, 4), q3 = (unsigned)_mm_extract_epi16(qv, 6);
-        memcpy(cls + i, &L->cls2[q0], 2), memcpy(cls + i + 2, &L->cls2[q1], 2);
-        memcpy(cls + i + 4, &L->cls2[q2], 2), memcpy(cls + i + 6, &L->cls2[q3], 2);
+        if (cls) {
+            memcpy(cls + i, &L->cls2[q0], 2), memcpy(cls + i + 2, &L->cls2[q1], 2);
+            memcpy(cls + i + 4, &L->cls2[q2], 2), memcpy(cls + i + 6, &L->cls2[q3], 2);
+        }
         __m128i yl = _mm_cvtsi32_si128(L->ly[code[i]]);
         yl = _mm_insert_epi16(yl, L->ly[code[i + 1]], 1);
         yl = _mm_insert_epi16(yl, L->ly[code[i + 2]], 2);
@@ -1287,7 +1579,7 @@ int render_frame_render(struct renderer *r, const struct render_scene *s, const 
     struct ray_rows rr;
     make_rays(c, &rr);
     draw_ground(s, c, &rr, out);
-    draw_prims(s, c, &rr, out, &r->boxes);
+    draw_prims(s, c, &rr, out, &r->boxes, r->exhaustive);
 
     /* Materials -> Y, U, V with illumination, colour temperature and vignetting. */
     struct render_shade *L = &r->luts;
@@ -1339,8 +1631,12 @@ int render_frame_render(struct renderer *r, const struct render_scene *s, const 
     scale_noise(r);
 
     uint32_t count[RENDER_MAX_OBJECTS];
-    count_objects(s, out, &r->boxes, count);
-    fill_truth(s, c, out, count);
+    if (r->truth) {
+        count_objects(s, out, &r->boxes, count);
+        fill_truth(s, c, out, count);
+    } else {
+        out->n_objects = 0;
+    }
 
     /* Motion blur: the image moves by f * (omega_z, -omega_y) * exposure. */
     float bx = c->focal_px * c->omega.z * q->exposure, by = -c->focal_px * c->omega.y * q->exposure;
@@ -1356,7 +1652,7 @@ int render_frame_render(struct renderer *r, const struct render_scene *s, const 
             shade_row_planes(L, out, row, w);
         } else {
             noise_row(r, noisy, w, &ny, &nuv);
-            shade_row(L, out, row, w, ny, nuv);
+            shade_row(L, out, row, w, ny, nuv, r->truth);
         }
     }
     if (blur) {
