@@ -33,6 +33,7 @@ struct cb_grnn_params {
     float y_scale;     /* kernel width along Y = sigma * y_scale (luma varies most with light) */
     float min_weight;  /* summed kernel weight below which a cell stays none */
     int balance;       /* 1: weigh every class's samples to the same total (equal priors) */
+    float prior[CB_COLOR_NUM]; /* per class, a factor on its samples' weight after balancing (1: none) */
 };
 
 struct cb_grnn_bin {
@@ -47,7 +48,7 @@ struct cb_grnn_work {
     struct cb_colortable trial;
 };
 
-/* Writes the defaults (sigma 10, y_scale 2, min_weight 0.02, balance 1). */
+/* Writes the defaults (sigma 10, y_scale 2, min_weight 0.02, balance 1, every prior 1). */
 void cb_grnn_default_params(struct cb_grnn_params *p);
 
 /* Returns 1 when sample i belongs to held-out fold `fold` of k (a fixed hash

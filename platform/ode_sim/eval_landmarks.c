@@ -162,6 +162,53 @@ static int behind_goal_line(struct cb_pose2d pose, int goal)
     return goal ? pose.x > gx : pose.x < -gx;
 }
 
+
+/* Debugging: which stage lost the missed true post t (goal colour cls):
+ * how its truth pixels classify, the longest scan segment on it, and the
+ * goal-bar candidates on it with their confidence squares. */
+static void trace_miss(const struct eval_landmarks *a, const struct render_frame *fr, struct cb_pose2d pose,
+                       const struct cb_camera *cam, const struct render_object *t, int id)
+{
+    int cls = id / 2 ? CB_COLOR_YELLOW : CB_COLOR_BLUE, n_true = 0, n_ok = 0, n_other[CB_COLOR_NUM] = {0};
+    struct cb_vec3 foot = to_robot(pose, t->pos), top = to_robot(pose, t->pos2);
+    for (int v = 0; v < fr->height; v++) {
+        float u, half;
+        if (post_column(cam, foot, top, (float)v, &u, &half) != 0)
+            return;
+        for (int iu = (int)floorf(u - half); iu <= (int)ceilf(u + half); iu++) {
+            if (iu < 0 || iu >= fr->width || fr->classes[v * fr->width + iu] != cls)
+                continue;
+            int c = a->dbg_image && a->dbg_table ? cb_scan_classify_pixel(a->dbg_table, a->dbg_image, iu, v) : cls;
+            n_true++;
+            n_ok += c == cls;
+            n_other[c]++;
+        }
+    }
+    fprintf(stderr, "trace: frame post %d true_px=%d classified=%.2f (", id, n_true, n_true ? (double)n_ok / n_true : 0.0);
+    for (int c = 0; c < CB_COLOR_NUM; c++)
+        if (n_other[c] && c != cls)
+            fprintf(stderr, " c%d=%d", c, n_other[c]);
+    fprintf(stderr, " )");
+    int bars = 0;
+    if (a->dbg_goals) {
+        const struct cb_goal_result *g = a->dbg_goals;
+        for (int k = 0; k < g->n_bars[id / 2]; k++) {
+            const struct cb_goal_bar *b = &g->bars[id / 2][k];
+            float bu = 0.25f * (b->corners[0][0] + b->corners[1][0] + b->corners[2][0] + b->corners[3][0]);
+            float bv = 0.25f * (b->corners[0][1] + b->corners[1][1] + b->corners[2][1] + b->corners[3][1]), u, half;
+            if (post_column(cam, foot, top, bv, &u, &half) != 0 || fabsf(bu - u) > half + 3.0f)
+                continue;
+            bars++;
+            fprintf(stderr, " bar%d q=[%.1f,%.1f] t=[%.1f,%.1f] top=%d foot=%d fill=%.2f clear=%.2f xl=%.2f xr=%.2f "
+                            "L=%.2f R=%.2f rep=%d",
+                    k, b->q0, b->q1, b->t0, b->t1, b->top_visible, b->foot_visible, b->fill, b->clear, b->xbar_left,
+                    b->xbar_right, cb_goal_side_confidence(g->bars[id / 2], g->n_bars[id / 2], k, 1),
+                    cb_goal_side_confidence(g->bars[id / 2], g->n_bars[id / 2], k, 0), g->reported[id / 2][k]);
+        }
+    }
+    fprintf(stderr, " nbars_on=%d\n", bars);
+}
+
 static void posts(struct eval_landmarks *a, const struct render_frame *fr, struct cb_pose2d pose,
                   const struct cb_camera *cam, const struct cb_percepts *pc)
 {
@@ -242,6 +289,8 @@ static void posts(struct eval_landmarks *a, const struct render_frame *fr, struc
             if (getenv("EVAL_DEBUG") && !found[id])
                 fprintf(stderr, "debug: frame %u post %d missed: pixels=%d dist=%.2f u=%.1f v=%.1f top_in=%d pen=%d\n",
                         pc->frame, id, t->pixels, sqrtf(r.x * r.x + r.y * r.y), t->u, t->v, top_in, pen);
+            if (getenv("EVAL_DEBUG") && !found[id])
+                trace_miss(a, fr, pose, cam, t, id);
             k->decidable_found += found[id];
         } else if (getenv("EVAL_DEBUG") && found[id])
             fprintf(stderr, "debug: frame %u post %d found though undecidable\n", pc->frame, id);

@@ -8,6 +8,7 @@
 #include "cb/image.h"
 #include "cb/percepts.h"
 #include "cb/goal_percept.h"
+#include "cb/colortable.h"
 #include "render.h"
 
 #define EVAL_LM_MAX_ERR 100000
@@ -32,6 +33,11 @@ struct eval_landmarks {
     float line_angle_err[EVAL_LM_MAX_ERR / 8];
     struct eval_lm_count target;             /* goal target: tp = centre inside a true free gap */
     int target_facing, target_facing_known;
+    /* Debugging (EVAL_DEBUG): the frame's goal result, image and table, for
+     * tracing which stage lost a missed post; NULL when not set. */
+    const struct cb_goal_result *dbg_goals;
+    const struct cb_image *dbg_image;
+    const struct cb_colortable *dbg_table;
 };
 
 /* Zeroes a. */

@@ -176,6 +176,7 @@ static int load_config(struct eval_ctx *e, const char *dir, int with_table)
 
 #define TRAIN_PER_CLASS_FRAME 600  /* samples drawn per class and frame at most */
 #define TRAIN_MAX_SAMPLES 400000
+#define TRAIN_ROBOT_BLUE_PRIOR 0.3f /* robot-blue's weight after balancing (see cmd_train) */
 
 static int cmd_train(struct eval_ctx *e, uint64_t seed, int frames, const char *out)
 {
@@ -231,6 +232,13 @@ static int cmd_train(struct eval_ctx *e, uint64_t seed, int frames, const char *
     float acc[sizeof sigmas / sizeof sigmas[0]];
     struct cb_grnn_params gp;
     cb_grnn_default_params(&gp);
+    /* Robot-blue's U 160 and V 112 sit on the table's 16-level chroma cell
+     * edges, so a quarter of its pixels share sky-blue's cell (U 144..159,
+     * V 96..111), where vignetting and shading darken the goal's sky-blue
+     * to robot-blue's luma. Balanced priors give robot-blue (17x fewer
+     * pixels) those cells and the blue posts lose their image-edge pixels;
+     * no perceptor reads robot-blue, so its weight is lowered. */
+    gp.prior[CB_COLOR_ROBOT_BLUE] = TRAIN_ROBOT_BLUE_PRIOR;
     int best = cb_grnn_select_sigma(&gp, sigmas, (int)(sizeof sigmas / sizeof sigmas[0]), samples, n, 5,
                                     (uint32_t)seed, &work, &table, acc);
     if (best < 0) {
@@ -359,6 +367,9 @@ static int cmd_vision(struct eval_ctx *e, uint64_t seed, int frames, int res, co
         cb_player_cognition(&e->player, &img, &s, img.stamp);
         const struct cb_percepts *pc = &e->player.robot.percepts;
         cam_ok += e->player.robot.camera.valid;
+        e->landmarks.dbg_goals = &e->player.vision.goals;
+        e->landmarks.dbg_image = &img;
+        e->landmarks.dbg_table = &e->player.vision.table;
         eval_landmarks_frame(&e->landmarks, fr, pose, &e->player.robot.camera, pc);
         if (getenv("EVAL_DEBUG_FRAME") && atoi(getenv("EVAL_DEBUG_FRAME")) == k)
             eval_landmarks_debug(fr, &e->player.robot.camera, &e->player.vision.goals, pc, "/tmp/lm/debug.png");

@@ -9,6 +9,8 @@ void cb_grnn_default_params(struct cb_grnn_params *p)
     p->y_scale = 2.0f;
     p->min_weight = 0.02f;
     p->balance = 1;
+    for (int c = 0; c < CB_COLOR_NUM; c++)
+        p->prior[c] = 1.0f;
 }
 
 static uint32_t mix32(uint32_t x)
@@ -63,6 +65,8 @@ int cb_grnn_train(const struct cb_grnn_params *p, struct cb_grnn_work *w, struct
         class_weight[c] = (p->balance && w->class_count[c] > 0)
                               ? (float)total / ((float)present * (float)w->class_count[c])
                               : 1.0f;
+    for (int c = 0; c < CB_COLOR_NUM; c++)
+        class_weight[c] *= p->prior[c];
     memset(w->acc, 0, sizeof w->acc);
     for (int cell = 0; cell < CB_COLORTABLE_SIZE; cell++) {
         for (int c = 0; c < CB_COLOR_NUM; c++) {

@@ -108,12 +108,37 @@ static void test_folds_partition_the_samples(void **state)
     assert_false(cb_grnn_in_fold(5, 1, 0, 3));
 }
 
+/* 100 sky-blue and 200 robot-blue samples at one (Y, U, V), unbalanced:
+ * robot-blue's 200 outweigh; a robot-blue prior of 0.4 makes them weigh 80
+ * against 100 and the cell goes to sky-blue. */
+static void test_a_lowered_prior_hands_a_shared_cell_to_the_other_class(void **state)
+{
+    struct cb_grnn_params p;
+    (void)state;
+    for (int i = 0; i < 300; i++) {
+        samples[i].y = 60;
+        samples[i].u = 152;
+        samples[i].v = 104;
+        samples[i].cls = (uint8_t)(i < 100 ? CB_COLOR_BLUE : CB_COLOR_ROBOT_BLUE);
+    }
+    cb_grnn_default_params(&p);
+    p.sigma = 4.0f;
+    p.balance = 0;
+    cb_grnn_bin(&work, samples, 300, 0, 0, 0);
+    cb_grnn_train(&p, &work, &table);
+    assert_int_equal(cb_colortable_classify(&table, 60, 152, 104), CB_COLOR_ROBOT_BLUE);
+    p.prior[CB_COLOR_ROBOT_BLUE] = 0.4f;
+    cb_grnn_train(&p, &work, &table);
+    assert_int_equal(cb_colortable_classify(&table, 60, 152, 104), CB_COLOR_BLUE);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_clusters_train_to_their_classes),
         cmocka_unit_test(test_sigma_is_chosen_by_held_out_accuracy),
         cmocka_unit_test(test_folds_partition_the_samples),
+        cmocka_unit_test(test_a_lowered_prior_hands_a_shared_cell_to_the_other_class),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
