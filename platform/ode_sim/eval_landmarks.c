@@ -645,10 +645,13 @@ void eval_landmarks_print(struct eval_landmarks *a)
 }
 
 void eval_landmarks_debug(const struct render_frame *fr, const struct cb_camera *cam, const struct cb_goal_result *g,
-                          const struct cb_percepts *pc, const char *path)
+                          const struct cb_percepts *pc, const struct cb_image *img, const struct cb_colortable *t,
+                          const char *path)
 {
-    static uint8_t rgb[RENDER_MAX_PIXELS * 3];
-    render_classes_to_rgb(fr->classes, fr->width, fr->height, rgb);
+    static uint8_t rgb[RENDER_MAX_PIXELS * 3], cls[RENDER_MAX_PIXELS];
+    for (int i = 0; i < fr->width * fr->height; i++)
+        cls[i] = img && t ? (uint8_t)cb_scan_classify_pixel(t, img, i % fr->width, i / fr->width) : fr->classes[i];
+    render_classes_to_rgb(cls, fr->width, fr->height, rgb);
     for (int i = 0; i < pc->n_lines; i++) {
         fprintf(stderr, "debug: line %d (%.2f,%.2f)-(%.2f,%.2f)\n", i, pc->lines[i].p0.x, pc->lines[i].p0.y,
                 pc->lines[i].p1.x, pc->lines[i].p1.y);

@@ -66,9 +66,11 @@ int eval_landmarks_distance_pairs(const struct render_frame *fr, struct cb_pose2
                                   const struct cb_goal_result *g, const struct cb_percepts *pc,
                                   struct eval_distance_pairs *out);
 
-/* Debugging: writes frame fr's truth classes with the goal-bar candidates
- * of g drawn in to the PNG at path, and the candidates and post percepts to stderr. */
+/* Debugging: writes frame fr's truth classes (or, when img and t are not
+ * NULL, img's pixels classified through t) with the goal-bar candidates of
+ * g drawn in to the PNG at path, and the candidates and post percepts to stderr. */
 void eval_landmarks_debug(const struct render_frame *fr, const struct cb_camera *cam, const struct cb_goal_result *g,
-                          const struct cb_percepts *pc, const char *path);
+                          const struct cb_percepts *pc, const struct cb_image *img, const struct cb_colortable *t,
+                          const char *path);
 
 #endif

@@ -372,7 +372,9 @@ static int cmd_vision(struct eval_ctx *e, uint64_t seed, int frames, int res, co
         e->landmarks.dbg_table = &e->player.vision.table;
         eval_landmarks_frame(&e->landmarks, fr, pose, &e->player.robot.camera, pc);
         if (getenv("EVAL_DEBUG_FRAME") && atoi(getenv("EVAL_DEBUG_FRAME")) == k)
-            eval_landmarks_debug(fr, &e->player.robot.camera, &e->player.vision.goals, pc, "/tmp/lm/debug.png");
+            eval_landmarks_debug(fr, &e->player.robot.camera, &e->player.vision.goals, pc,
+                                 getenv("EVAL_DEBUG_CLASSIFIED") ? &img : NULL, &e->player.vision.table,
+                                 "/tmp/lm/debug.png");
         if (df && (fwrite(&e->player.robot.camera, sizeof(struct cb_camera), 1, df) != 1 ||
                    fwrite(fr->yuyv, (size_t)fr->width * (size_t)fr->height * 2, 1, df) != 1)) {
             fprintf(stderr, "cerberus-eval: cannot write %s: %s\n", dump, strerror(errno));
