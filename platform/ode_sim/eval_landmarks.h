@@ -8,6 +8,7 @@
 #include "cb/image.h"
 #include "cb/percepts.h"
 #include "cb/goal_percept.h"
+#include "cb/colortable.h"
 #include "render.h"
 
 #define EVAL_LM_MAX_ERR 100000
@@ -32,6 +33,11 @@ struct eval_landmarks {
     float line_angle_err[EVAL_LM_MAX_ERR / 8];
     struct eval_lm_count target;             /* goal target: tp = centre inside a true free gap */
     int target_facing, target_facing_known;
+    /* Debugging (EVAL_DEBUG): the frame's goal result, image and table, for
+     * tracing which stage lost a missed post; NULL when not set. */
+    const struct cb_goal_result *dbg_goals;
+    const struct cb_image *dbg_image;
+    const struct cb_colortable *dbg_table;
 };
 
 /* Zeroes a. */
@@ -60,9 +66,11 @@ int eval_landmarks_distance_pairs(const struct render_frame *fr, struct cb_pose2
                                   const struct cb_goal_result *g, const struct cb_percepts *pc,
                                   struct eval_distance_pairs *out);
 
-/* Debugging: writes frame fr's truth classes with the goal-bar candidates
- * of g drawn in to the PNG at path, and the candidates and post percepts to stderr. */
+/* Debugging: writes frame fr's truth classes (or, when img and t are not
+ * NULL, img's pixels classified through t) with the goal-bar candidates of
+ * g drawn in to the PNG at path, and the candidates and post percepts to stderr. */
 void eval_landmarks_debug(const struct render_frame *fr, const struct cb_camera *cam, const struct cb_goal_result *g,
-                          const struct cb_percepts *pc, const char *path);
+                          const struct cb_percepts *pc, const struct cb_image *img, const struct cb_colortable *t,
+                          const char *path);
 
 #endif
