@@ -59,6 +59,7 @@ struct cb_loc_obs {
     float ux, uy;      /* unit vector of the bearing */
     float var_d;       /* m^2 of the distance term; 0 when the distance is not used */
     float var_b;       /* rad^2 of the bearing term */
+    int age;           /* frames since the world model last saw it (0: this frame) */
 };
 
 struct cb_loc_obs_set {
@@ -95,7 +96,11 @@ struct cb_mcl_params {
     float age_var_bearing;   /* rad^2 added per frame an object has been unseen (memory is stale) */
     float age_var_dist;      /* (fraction of the distance)^2 added per frame unseen */
     float lik_floor;         /* lowest likelihood of one percept (outlier robustness) */
+    float obs_power;         /* exponent on a step's likelihood in the importance weights (the world
+                              * model repeats its memory every step: tempered, correlated evidence) */
     int max_obs;             /* most objects used per step: posts and circle first, then the surest corners */
+    int max_age;             /* frames: objects unseen longer are not used (the particles carry the past) */
+    int corner_any_kind;     /* 1: a corner percept may be any line junction (L, T, circle crossing) */
     /* resampling and estimate */
     float random_share;      /* share of fresh particles per resampling */
     float best_share;        /* share of highest-likelihood particles for the estimate */
@@ -103,6 +108,7 @@ struct cb_mcl_params {
     float best_gate_theta;   /* rad, likewise for heading */
     float switch_ratio;      /* the estimate leaves the previous one's cluster for the best particle's only
                               * when that cluster's mean likelihood is below this share of the other's */
+    int switch_steps;        /* steps in a row the other cluster must win before the estimate moves there */
     float conf_decay;        /* confidence factor per step without percepts */
     float field_margin;      /* m beyond the lines where particles may be */
     /* X-MCL */
@@ -117,6 +123,14 @@ struct cb_mcl_params {
     /* symmetry guard */
     float lines_window;      /* m, fresh half-window while no post is known */
     float lines_window_theta; /* rad, likewise */
+    /* sensor resetting (cb/sensor_reset.h) driven by Augmented MCL's averages */
+    int reset_max_age;       /* frames: posts and circle seen at most this long ago are anchors */
+    float reset_alpha_slow;  /* per step, long-term average of the mean particle likelihood */
+    float reset_alpha_fast;  /* per step, short-term average */
+    float reset_share_max;   /* most of the set replaced per step because fast < slow */
+    float reset_of_fresh;    /* share of the fresh particles drawn from the percepts when a post is seen */
+    float reset_sd_xy;       /* m, spread added around a triangulated pose */
+    float reset_sd_theta;    /* rad, likewise for heading */
 };
 
 struct cb_mcl_particle {
@@ -134,6 +148,11 @@ struct cb_mcl {
     struct cb_pose2d estimate;
     float confidence;        /* 0..1 */
     float cov[9];            /* 3x3 row-major of (x, y, theta) */
+    float lik_mean;          /* 0..1, mean particle likelihood of the last weighting */
+    float w_slow, w_fast;    /* 0..1, its long- and short-term averages (0: none yet) */
+    int n_reset;             /* particles drawn from the percepts at the last resampling */
+    struct cb_pose2d challenger; /* field frame, the other cluster that beat the estimate's last step */
+    int challenger_steps;    /* steps in a row it has (0: none) */
 };
 
 /* Draws a fresh particle pose (R-MCL's grid); ctx is the sampler's state. */
@@ -183,9 +202,14 @@ void cb_mcl_weigh(struct cb_mcl *m, const struct cb_mcl_params *p, const struct 
  * is known) it moves to the best particle's subset when the previous one's
  * mean likelihood is below switch_ratio times that one's. No error case. */
 void cb_mcl_estimate(struct cb_mcl *m, const struct cb_mcl_params *p, int keep_previous);
-/* Resamples with the fresh share of the extensions; sampler may be NULL. */
+/* Share (0..reset_share_max) of the set Augmented MCL refreshes now: 1 - w_fast / w_slow. */
+float cb_mcl_reset_share(const struct cb_mcl *m, const struct cb_mcl_params *p);
+/* Resamples with the fresh share of the extensions and of cb_mcl_reset_share;
+ * with a post seen recently, reset_of_fresh of the fresh particles are drawn
+ * from the percepts (sensor resetting), the rest from sampler (may be NULL),
+ * the adaptive window or the whole field. */
 void cb_mcl_resample(struct cb_mcl *m, const struct cb_mcl_params *p, const struct cb_mcl_ext *ext,
-                     const struct cb_loc_obs_set *obs, struct cb_rng *rng, cb_mcl_sampler sampler,
+                     const struct cb_landmark_map *map, const struct cb_loc_obs_set *obs, struct cb_rng *rng, cb_mcl_sampler sampler,
                      const void *sampler_ctx);
 
 /* One full step: predict, and with observations weigh, estimate, resample. */

@@ -2,6 +2,7 @@
  * engines (see cb/loc.h). */
 #include "cb/loc.h"
 
+#include <limits.h>
 #include <stddef.h>
 #include <string.h>
 
@@ -33,16 +34,27 @@ static const struct cb_param_desc loc_params[] = {
     CB_PARAM_F(P, "mcl", "age_var_bearing", mcl.age_var_bearing, 0.0, 1.0),
     CB_PARAM_F(P, "mcl", "age_var_dist", mcl.age_var_dist, 0.0, 1.0),
     CB_PARAM_F(P, "mcl", "lik_floor", mcl.lik_floor, 1e-9, 1.0),
+    CB_PARAM_F(P, "mcl", "obs_power", mcl.obs_power, 0.0, 10.0),
     CB_PARAM_I(P, "mcl", "max_obs", mcl.max_obs, 1, CB_MCL_MAX_OBS),
+    CB_PARAM_I(P, "mcl", "max_age", mcl.max_age, 0, 100000),
+    CB_PARAM_B(P, "mcl", "corner_any_kind", mcl.corner_any_kind),
     CB_PARAM_F(P, "mcl", "random_share", mcl.random_share, 0.0, 1.0),
     CB_PARAM_F(P, "mcl", "best_share", mcl.best_share, 0.001, 1.0),
     CB_PARAM_F(P, "mcl", "best_gate", mcl.best_gate, 0.01, 20.0),
     CB_PARAM_F(P, "mcl", "best_gate_theta", mcl.best_gate_theta, 0.01, 4.0),
     CB_PARAM_F(P, "mcl", "switch_ratio", mcl.switch_ratio, 0.0, 1.0),
+    CB_PARAM_I(P, "mcl", "switch_steps", mcl.switch_steps, 1, 1000),
     CB_PARAM_F(P, "mcl", "conf_decay", mcl.conf_decay, 0.0, 1.0),
     CB_PARAM_F(P, "mcl", "field_margin", mcl.field_margin, 0.0, 2.0),
     CB_PARAM_F(P, "mcl", "lines_window", mcl.lines_window, 0.0, 10.0),
     CB_PARAM_F(P, "mcl", "lines_window_theta", mcl.lines_window_theta, 0.0, 4.0),
+    CB_PARAM_I(P, "mcl", "reset_max_age", mcl.reset_max_age, 0, 1000),
+    CB_PARAM_F(P, "mcl", "reset_alpha_slow", mcl.reset_alpha_slow, 0.0, 1.0),
+    CB_PARAM_F(P, "mcl", "reset_alpha_fast", mcl.reset_alpha_fast, 0.0, 1.0),
+    CB_PARAM_F(P, "mcl", "reset_share_max", mcl.reset_share_max, 0.0, 1.0),
+    CB_PARAM_F(P, "mcl", "reset_of_fresh", mcl.reset_of_fresh, 0.0, 1.0),
+    CB_PARAM_F(P, "mcl", "reset_sd_xy", mcl.reset_sd_xy, 0.0, 5.0),
+    CB_PARAM_F(P, "mcl", "reset_sd_theta", mcl.reset_sd_theta, 0.0, 4.0),
     CB_PARAM_B(P, "xmcl", "inter_percept", xmcl.inter_percept),
     CB_PARAM_B(P, "xmcl", "count_scaling", xmcl.count_scaling),
     CB_PARAM_B(P, "xmcl", "adaptive_count", xmcl.adaptive_count),
@@ -176,7 +188,12 @@ void cb_loc_step(struct cb_loc *l, const struct cb_loc_params *p, const struct c
     out->stamp = world->stamp;
     out->engine = p->engine;
     particles->stamp = world->stamp;
-    cb_loc_observations(world, &p->mcl, &l->obs);
+    /* S-LOC triangulates over the world model's memory (its percept history);
+     * the particle filters carry the past themselves and weigh fresh objects only. */
+    struct cb_mcl_params obs_params = p->mcl;
+    if (p->engine == CB_LOC_SLOC)
+        obs_params.max_age = INT_MAX;
+    cb_loc_observations(world, &obs_params, &l->obs);
     switch (p->engine) {
     case CB_LOC_MCL:
     case CB_LOC_XMCL:

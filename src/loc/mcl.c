@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "cb/geometry.h"
+#include "cb/sensor_reset.h"
 
 /* fmaxf is a libm call at -O2 (NaN rules); this is not. */
 static float maxf(float a, float b)
@@ -28,13 +29,17 @@ void cb_mcl_default_params(struct cb_mcl_params *p)
     p->age_var_bearing = 0.002f;
     p->age_var_dist = 0.0002f;
     p->lik_floor = 0.01f;
+    p->obs_power = 1.0f;
     p->max_obs = 10;
+    p->max_age = 1;
+    p->corner_any_kind = 0;
     p->max_pairs = 12;
     p->random_share = 0.03f;
     p->best_share = 0.2f;
     p->best_gate = 0.5f;
     p->best_gate_theta = 0.5f;
     p->switch_ratio = 0.3f;
+    p->switch_steps = 5;
     p->conf_decay = 0.995f;
     p->field_margin = 0.3f;
     p->sd_inter = 0.15f;
@@ -46,6 +51,13 @@ void cb_mcl_default_params(struct cb_mcl_params *p)
     p->spread_min = 0.2f;
     p->lines_window = 0.5f;
     p->lines_window_theta = 0.3f;
+    p->reset_max_age = 2;
+    p->reset_alpha_slow = 0.02f;
+    p->reset_alpha_fast = 0.3f;
+    p->reset_share_max = 0.3f;
+    p->reset_of_fresh = 0.5f;
+    p->reset_sd_xy = 0.1f;
+    p->reset_sd_theta = 0.05f;
 }
 
 static int is_post(int kind)
@@ -68,7 +80,7 @@ void cb_loc_observations(const struct cb_world *w, const struct cb_mcl_params *p
         const struct cb_object_estimate *o = &w->objects[i];
         if (!o->known || !(o->dist > 0.05f) || !isfinite(o->bearing) || o->var_bearing > p->max_var_bearing)
             continue;
-        if (o->kind < 0 || o->kind >= CB_OBJ_KIND_NUM || out->n >= CB_MCL_MAX_OBS)
+        if (o->kind < 0 || o->kind >= CB_OBJ_KIND_NUM || out->n >= CB_MCL_MAX_OBS || o->frames_unseen > p->max_age)
             continue;
         struct cb_loc_obs *b = &out->obs[out->n++];
         float sd = maxf(p->sd_dist_rel * o->dist, p->sd_dist_min);
@@ -81,6 +93,7 @@ void cb_loc_observations(const struct cb_world *w, const struct cb_mcl_params *p
         b->x = o->dist * b->ux;
         b->y = o->dist * b->uy;
         b->var_b = p->sd_bearing * p->sd_bearing + o->var_bearing + age * p->age_var_bearing;
+        b->age = o->frames_unseen > 0 ? o->frames_unseen : 0;
         b->var_d = o->dist <= p->max_dist ? sd * sd + o->var_dist + age * p->age_var_dist * o->dist * o->dist : 0.0f;
     }
     /* Keep the max_obs best (insertion sort of at most CB_MCL_MAX_OBS). */
@@ -144,8 +157,21 @@ static void prepare(const struct cb_mcl_params *p, const struct cb_mcl_ext *ext,
     memset(q->n_kind, 0, sizeof q->n_kind);
     for (int i = 0; i < map->n_landmarks; i++) {
         int k = map->landmarks[i].kind;
+        if (p->corner_any_kind && is_corner_kind(k))
+            k = CB_OBJ_CORNER_L;
         if (k >= 0 && k < CB_OBJ_KIND_NUM && q->n_kind[k] < CB_FIELD_MAX_LANDMARKS)
             q->pos[k][q->n_kind[k]++] = map->landmarks[i].pos;
+    }
+    if (p->corner_any_kind) {
+        /* Vision tells L from T badly and reports the crossings of the centre
+         * circle with the halfway line as corners too: every line junction is
+         * a candidate for every corner percept. */
+        for (int sgn = -1; sgn <= 1; sgn += 2)
+            if (q->n_kind[CB_OBJ_CORNER_L] < CB_FIELD_MAX_LANDMARKS)
+                q->pos[CB_OBJ_CORNER_L][q->n_kind[CB_OBJ_CORNER_L]++] =
+                    cb_vec2_make(0.0f, (float)sgn * cb_field_2008.circle_radius);
+        q->n_kind[CB_OBJ_CORNER_T] = q->n_kind[CB_OBJ_CORNER_L];
+        memcpy(q->pos[CB_OBJ_CORNER_T], q->pos[CB_OBJ_CORNER_L], sizeof q->pos[0]);
     }
     q->log_floor = logf(p->lik_floor);
     q->const_sum = 0.0f;
@@ -400,11 +426,31 @@ void cb_mcl_weigh(struct cb_mcl *m, const struct cb_mcl_params *p, const struct 
     }
     for (int i = 0; i < m->n; i++) {
         struct cb_mcl_particle *r = &m->p[i];
-        r->w = expf(m->scratch[i] - best);
+        r->w = expf(p->obs_power * (m->scratch[i] - best));
         total += r->w;
     }
-    for (int i = 0; i < m->n; i++)
+    double lik_sum = 0.0;
+    for (int i = 0; i < m->n; i++) {
         m->p[i].w = (float)(m->p[i].w / total);
+        lik_sum += m->p[i].lik;
+    }
+    /* Augmented MCL (Thrun et al.): a short-term average of the fit below the
+     * long-term one means the percepts stopped agreeing with the particles. */
+    m->lik_mean = m->n > 0 ? (float)(lik_sum / m->n) : 0.0f;
+    if (!(m->w_slow > 0.0f)) {
+        m->w_slow = m->lik_mean;
+        m->w_fast = m->lik_mean;
+    } else {
+        m->w_slow += p->reset_alpha_slow * (m->lik_mean - m->w_slow);
+        m->w_fast += p->reset_alpha_fast * (m->lik_mean - m->w_fast);
+    }
+}
+
+float cb_mcl_reset_share(const struct cb_mcl *m, const struct cb_mcl_params *p)
+{
+    if (!(m->w_slow > 0.0f))
+        return 0.0f;
+    return clampf(1.0f - m->w_fast / m->w_slow, 0.0f, p->reset_share_max);
 }
 
 /* The k-th largest of a[0..n) (k from 0), reordering a (quickselect). */
@@ -438,19 +484,21 @@ static float kth_largest(float *a, int n, int k)
 }
 
 /* Mean, covariance and mean likelihood of the particles with lik >= threshold
- * within the gate of seed. Returns the count. */
+ * within the gate of seed, and the posterior mass (sum of w of every particle
+ * within the gate) into *mass. Returns the count. */
 static int subset_mean(struct cb_mcl *m, const struct cb_mcl_params *p, float threshold, struct cb_pose2d seed,
-                       struct cb_pose2d *mean, float *conf, float cov[9])
+                       struct cb_pose2d *mean, float *conf, float cov[9], float *mass)
 {
-    double sw = 0, sx = 0, sy = 0, sc = 0, ss = 0, sl = 0;
+    double sw = 0, sx = 0, sy = 0, sc = 0, ss = 0, sl = 0, sm = 0;
     int count = 0;
     float g2 = p->best_gate * p->best_gate;
     for (int i = 0; i < m->n; i++) {
         const struct cb_mcl_particle *q = &m->p[i];
-        if (q->lik < threshold || q->lik <= 0.0f)
-            continue;
         float dx = q->x - seed.x, dy = q->y - seed.y;
         if (dx * dx + dy * dy > g2 || fabsf(cb_angle_diff(q->theta, seed.theta)) > p->best_gate_theta)
+            continue;
+        sm += q->w;
+        if (q->lik < threshold || q->lik <= 0.0f)
             continue;
         sw += q->lik;
         sx += q->lik * q->x;
@@ -460,6 +508,7 @@ static int subset_mean(struct cb_mcl *m, const struct cb_mcl_params *p, float th
         sl += q->lik;
         count++;
     }
+    *mass = (float)sm;
     if (count == 0 || !(sw > 0.0))
         return 0;
     *mean = cb_pose2d_make((float)(sx / sw), (float)(sy / sw), (float)atan2(ss, sc));
@@ -482,6 +531,24 @@ static int subset_mean(struct cb_mcl *m, const struct cb_mcl_params *p, float th
     return count;
 }
 
+/* Whether the other cluster at mean_b has now beaten the previous estimate's
+ * for switch_steps steps in a row (near where it was the step before); counts
+ * this step. Without a previous estimate it wins at once. */
+static int challenger_persists(struct cb_mcl *m, const struct cb_mcl_params *p, struct cb_pose2d mean_b, int have_prev)
+{
+    if (!have_prev)
+        return 1;
+    float dx = mean_b.x - m->challenger.x, dy = mean_b.y - m->challenger.y;
+    int near = dx * dx + dy * dy <= p->best_gate * p->best_gate &&
+               fabsf(cb_angle_diff(mean_b.theta, m->challenger.theta)) <= p->best_gate_theta;
+    m->challenger_steps = m->challenger_steps > 0 && near ? m->challenger_steps + 1 : 1;
+    m->challenger = mean_b;
+    if (m->challenger_steps < p->switch_steps)
+        return 0;
+    m->challenger_steps = 0;
+    return 1;
+}
+
 void cb_mcl_estimate(struct cb_mcl *m, const struct cb_mcl_params *p, int keep_previous)
 {
     int best = 0;
@@ -496,19 +563,25 @@ void cb_mcl_estimate(struct cb_mcl *m, const struct cb_mcl_params *p, int keep_p
     k = k < 1 ? 1 : (k > m->n ? m->n : k);
     float threshold = kth_largest(m->scratch, m->n, k - 1);
     struct cb_pose2d mean;
-    float conf = 0.0f, cov[9];
+    float conf = 0.0f, cov[9], mass = 0.0f;
     int got = 0;
     if (m->valid)
-        got = subset_mean(m, p, threshold, m->estimate, &mean, &conf, cov);
+        got = subset_mean(m, p, threshold, m->estimate, &mean, &conf, cov, &mass);
     if (!keep_previous || !got) {
-        /* Hysteresis: one frame where a stray particle fits a post better must
-         * not move the estimate across the field; a kidnap makes the previous
-         * cluster's likelihood collapse and passes. */
+        /* Hysteresis on the posterior mass, not on one particle's fit: a few
+         * fresh particles that happen to fit the (ambiguous) corners better
+         * than the established cluster must not move the estimate across the
+         * field; a better cluster first grows by resampling until it holds
+         * more of the weight. A kidnap makes the old cluster's mass collapse. */
         const struct cb_mcl_particle *b = &m->p[best];
         struct cb_pose2d mean_b;
-        float conf_b, cov_b[9];
-        if (subset_mean(m, p, threshold, cb_pose2d_make(b->x, b->y, b->theta), &mean_b, &conf_b, cov_b) &&
-            (!got || conf < p->switch_ratio * conf_b)) {
+        float conf_b, cov_b[9], mass_b = 0.0f;
+        int better = subset_mean(m, p, threshold, cb_pose2d_make(b->x, b->y, b->theta), &mean_b, &conf_b, cov_b,
+                                 &mass_b) &&
+                     (!got || mass < p->switch_ratio * mass_b);
+        if (!better)
+            m->challenger_steps = 0;
+        else if (challenger_persists(m, p, mean_b, got)) {
             mean = mean_b;
             conf = conf_b;
             memcpy(cov, cov_b, sizeof cov);
@@ -537,7 +610,7 @@ static struct cb_pose2d window_pose(struct cb_pose2d centre, float h, float ht, 
 }
 
 void cb_mcl_resample(struct cb_mcl *m, const struct cb_mcl_params *p, const struct cb_mcl_ext *ext,
-                     const struct cb_loc_obs_set *obs, struct cb_rng *rng, cb_mcl_sampler sampler,
+                     const struct cb_landmark_map *map, const struct cb_loc_obs_set *obs, struct cb_rng *rng, cb_mcl_sampler sampler,
                      const void *sampler_ctx)
 {
     struct bounds b = field_bounds(p);
@@ -546,6 +619,10 @@ void cb_mcl_resample(struct cb_mcl *m, const struct cb_mcl_params *p, const stru
     float conf = maxf(m->confidence, 1e-3f);
     if (ext->adaptive_count && m->valid)
         keep *= clampf(m->confidence / p->keep_full_conf, p->keep_min, 1.0f);
+    struct cb_sensor_reset reset;
+    int can_reset = cb_sensor_reset_prepare(map, obs, p->reset_max_age, &reset) > 0;
+    if (can_reset)
+        keep *= 1.0f - cb_mcl_reset_share(m, p);
     int n_keep = (int)lroundf(keep * (float)n);
     n_keep = n_keep < 1 ? 1 : (n_keep > n ? n : n_keep);
     cb_mcl_resample_low_variance(m->p, m->n, m->next, n_keep, rng);
@@ -559,7 +636,18 @@ void cb_mcl_resample(struct cb_mcl *m, const struct cb_mcl_params *p, const stru
         h = fminf(h, p->lines_window);
         ht = fminf(ht, p->lines_window_theta);
     }
-    for (int k = n_keep; k < n; k++) {
+    /* Sensor resetting: part of the fresh particles where the percepts put the robot. */
+    int n_reset = can_reset ? (int)lroundf(p->reset_of_fresh * (float)(n - n_keep)) : 0;
+    float box[4] = {b.x0, b.x1, b.y0, b.y1};
+    for (int k = n_keep; k < n_keep + n_reset; k++) {
+        struct cb_pose2d q;
+        (void)cb_sensor_reset_sample(&reset, p->reset_sd_xy, p->reset_sd_theta, box, rng, &q);
+        q.x = clampf(q.x, b.x0, b.x1);
+        q.y = clampf(q.y, b.y0, b.y1);
+        set_particle(&m->next[k], q, 0.0f);
+    }
+    m->n_reset = n_reset;
+    for (int k = n_keep + n_reset; k < n; k++) {
         struct cb_pose2d q;
         if (lines_only)
             q = window_pose(m->estimate, h, ht, &b, rng);
@@ -588,5 +676,5 @@ void cb_mcl_step(struct cb_mcl *m, const struct cb_mcl_params *p, const struct c
     }
     cb_mcl_weigh(m, p, ext, map, obs);
     cb_mcl_estimate(m, p, obs->n_posts == 0);
-    cb_mcl_resample(m, p, ext, obs, rng, sampler, sampler_ctx);
+    cb_mcl_resample(m, p, ext, map, obs, rng, sampler, sampler_ctx);
 }

@@ -170,6 +170,8 @@ static void test_adaptive_count_refreshes_more_particles_at_low_confidence(void 
     static struct cb_mcl m;
     struct cb_rng rng;
     struct cb_loc_obs_set obs;
+    struct cb_landmark_map map;
+    cb_field_landmarks(&cb_field_2008, 1, &map);
     const struct cb_mcl_ext count = {0, 0, 1, 0};
     cb_mcl_default_params(&p);
     memset(&obs, 0, sizeof obs);
@@ -178,13 +180,13 @@ static void test_adaptive_count_refreshes_more_particles_at_low_confidence(void 
     struct cb_pose2d pose = cb_pose2d_make(0.5f, 0.5f, 0.0f);
     int fresh_plain_low, fresh_high, fresh_low;
     one_cluster(&m, &p, pose, 0.05f);
-    cb_mcl_resample(&m, &p, &no_ext, &obs, &rng, NULL, NULL);
+    cb_mcl_resample(&m, &p, &no_ext, &map, &obs, &rng, NULL, NULL);
     fresh_plain_low = count_fresh(&m);
     one_cluster(&m, &p, pose, 0.9f);
-    cb_mcl_resample(&m, &p, &count, &obs, &rng, NULL, NULL);
+    cb_mcl_resample(&m, &p, &count, &map, &obs, &rng, NULL, NULL);
     fresh_high = count_fresh(&m);
     one_cluster(&m, &p, pose, 0.05f);
-    cb_mcl_resample(&m, &p, &count, &obs, &rng, NULL, NULL);
+    cb_mcl_resample(&m, &p, &count, &map, &obs, &rng, NULL, NULL);
     fresh_low = count_fresh(&m);
     int share = (int)lroundf(p.random_share * (float)p.n_particles);
     assert_int_equal(fresh_plain_low, share);  /* without the extension: the fixed share */
@@ -210,6 +212,8 @@ static void test_adaptive_spread_window_shrinks_as_confidence_grows(void **state
     static struct cb_mcl m;
     struct cb_rng rng;
     struct cb_loc_obs_set obs;
+    struct cb_landmark_map map;
+    cb_field_landmarks(&cb_field_2008, 1, &map);
     const struct cb_mcl_ext spread = {0, 0, 0, 1};
     cb_mcl_default_params(&p);
     p.random_share = 0.3f; /* plenty of fresh particles to look at */
@@ -218,13 +222,13 @@ static void test_adaptive_spread_window_shrinks_as_confidence_grows(void **state
     cb_rng_seed(&rng, 2, 1);
     struct cb_pose2d pose = cb_pose2d_make(0.0f, 0.0f, 0.0f);
     one_cluster(&m, &p, pose, 0.9f);
-    cb_mcl_resample(&m, &p, &spread, &obs, &rng, NULL, NULL);
+    cb_mcl_resample(&m, &p, &spread, &map, &obs, &rng, NULL, NULL);
     float high = farthest_fresh(&m, pose);
     one_cluster(&m, &p, pose, 0.1f);
-    cb_mcl_resample(&m, &p, &spread, &obs, &rng, NULL, NULL);
+    cb_mcl_resample(&m, &p, &spread, &map, &obs, &rng, NULL, NULL);
     float low = farthest_fresh(&m, pose);
     one_cluster(&m, &p, pose, 0.9f);
-    cb_mcl_resample(&m, &p, &no_ext, &obs, &rng, NULL, NULL);
+    cb_mcl_resample(&m, &p, &no_ext, &map, &obs, &rng, NULL, NULL);
     float plain = farthest_fresh(&m, pose);
     assert_true(high <= p.spread_k / 0.9f + 1e-4f); /* inside spread_k / confidence */
     assert_true(low > 2.0f);                        /* at 0.1: most of the field */
@@ -379,14 +383,17 @@ static void test_no_fresh_particles_far_from_the_estimate_while_no_post_is_known
     static struct cb_mcl m;
     struct cb_rng rng;
     struct cb_loc_obs_set obs;
+    struct cb_landmark_map map;
+    cb_field_landmarks(&cb_field_2008, 1, &map);
     const struct cb_mcl_ext all = {1, 1, 1, 1};
     cb_mcl_default_params(&p);
     memset(&obs, 0, sizeof obs);
     obs.n = 1; /* a corner, no post */
+    obs.obs[0].kind = CB_OBJ_CORNER_L;
     cb_rng_seed(&rng, 4, 1);
     struct cb_pose2d pose = cb_pose2d_make(1.0f, 1.0f, 0.0f);
     one_cluster(&m, &p, pose, 0.02f);
-    cb_mcl_resample(&m, &p, &all, &obs, &rng, NULL, NULL);
+    cb_mcl_resample(&m, &p, &all, &map, &obs, &rng, NULL, NULL);
     assert_true(count_fresh(&m) > 0);
     assert_true(farthest_fresh(&m, pose) <= p.lines_window + 1e-4f);
 }

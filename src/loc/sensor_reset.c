@@ -1,0 +1,98 @@
+/* Sensor resetting: poses consistent with the current percepts (see the header). */
+#include "cb/sensor_reset.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "cb/sloc.h"
+
+static int is_post(int kind)
+{
+    return kind >= CB_OBJ_POST_BLUE_LEFT && kind <= CB_OBJ_POST_YELLOW_RIGHT;
+}
+
+/* The map position of a unique landmark kind; 0 when the map has none. */
+static int unique_landmark(const struct cb_landmark_map *map, int kind, struct cb_vec2 *pos)
+{
+    for (int k = 0; k < map->n_landmarks; k++) {
+        if (map->landmarks[k].kind == kind) {
+            *pos = map->landmarks[k].pos;
+            return 1;
+        }
+    }
+    return 0;
+}
+
+int cb_sensor_reset_prepare(const struct cb_landmark_map *map, const struct cb_loc_obs_set *obs, int max_age,
+                            struct cb_sensor_reset *r)
+{
+    memset(r, 0, sizeof *r);
+    for (int i = 0; i < obs->n && r->n_anchors < CB_SENSOR_RESET_MAX_ANCHORS; i++) {
+        const struct cb_loc_obs *o = &obs->obs[i];
+        struct cb_vec2 pos;
+        if (o->age > max_age || !(is_post(o->kind) || o->kind == CB_OBJ_CIRCLE) || !unique_landmark(map, o->kind, &pos))
+            continue;
+        struct cb_sensor_reset_anchor *a = &r->anchors[r->n_anchors++];
+        a->map = pos;
+        a->dist = o->dist;
+        a->bearing = o->bearing;
+        /* Beyond max_dist the distance is not trusted by the weighting; here it
+         * still narrows the circle, with a wide sigma. */
+        a->sd_dist = o->var_d > 0.0f ? sqrtf(o->var_d) : 0.3f * o->dist;
+        a->sd_bearing = sqrtf(o->var_b);
+        a->is_post = is_post(o->kind);
+        r->n_posts += a->is_post;
+    }
+    if (r->n_posts > 0 && r->n_anchors >= 2) {
+        struct cb_sloc_pair pairs[CB_SENSOR_RESET_MAX_ANCHORS];
+        for (int i = 0; i < r->n_anchors; i++) {
+            const struct cb_sensor_reset_anchor *a = &r->anchors[i];
+            pairs[i].robot = cb_vec2_polar(a->dist, a->bearing);
+            pairs[i].map = a->map;
+            pairs[i].w = 1.0f / (a->sd_dist * a->sd_dist + a->dist * a->dist * a->sd_bearing * a->sd_bearing);
+        }
+        float res = cb_sloc_align(pairs, r->n_anchors, &r->tri);
+        r->triangulated = res >= 0.0f;
+        r->tri_residual = res;
+    }
+    return r->n_posts;
+}
+
+static int inside(const float b[4], float x, float y)
+{
+    return x >= b[0] && x <= b[1] && y >= b[2] && y <= b[3];
+}
+
+/* A pose on the circle of one post: the robot at distance d from it in
+ * direction phi (field frame), so it sees the post towards phi + pi. */
+static struct cb_pose2d on_circle(const struct cb_sensor_reset_anchor *a, struct cb_rng *rng)
+{
+    float phi = cb_rng_range(rng, -CB_PI, CB_PI);
+    float d = fmaxf(cb_rng_gaussian(rng, a->dist, a->sd_dist), 0.1f);
+    float b = cb_rng_gaussian(rng, a->bearing, a->sd_bearing);
+    return cb_pose2d_make(a->map.x + d * cosf(phi), a->map.y + d * sinf(phi),
+                          cb_angle_normalize(phi + CB_PI - b));
+}
+
+int cb_sensor_reset_sample(const struct cb_sensor_reset *r, float sd_xy, float sd_theta, const float bounds[4],
+                           struct cb_rng *rng, struct cb_pose2d *out)
+{
+    if (r->n_posts <= 0)
+        return -1;
+    if (r->triangulated) {
+        float s = sqrtf(sd_xy * sd_xy + r->tri_residual * r->tri_residual);
+        *out = cb_pose2d_make(cb_rng_gaussian(rng, r->tri.x, s), cb_rng_gaussian(rng, r->tri.y, s),
+                              cb_angle_normalize(cb_rng_gaussian(rng, r->tri.theta, sd_theta)));
+        return 0;
+    }
+    const struct cb_sensor_reset_anchor *a = &r->anchors[0];
+    for (int k = 1; k < r->n_anchors && !a->is_post; k++)
+        a = &r->anchors[k];
+    struct cb_pose2d q = on_circle(a, rng);
+    /* Most of a far post's circle lies off the field: a few tries find a part on it. */
+    for (int tries = 0; tries < 8 && !inside(bounds, q.x, q.y); tries++)
+        q = on_circle(a, rng);
+    q.theta = cb_angle_normalize(cb_rng_gaussian(rng, q.theta, sd_theta));
+    *out = q;
+    return 0;
+}
