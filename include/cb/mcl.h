@@ -44,32 +44,10 @@
 
 #include "cb/field.h"
 #include "cb/limits.h"
+#include "cb/loc_obs.h"
 #include "cb/rng.h"
+#include "cb/sensor_reset.h"
 #include "cb/world.h"
-
-#define CB_MCL_MAX_OBS CB_MAX_LANDMARKS
-#define CB_MCL_MAX_PAIRS 64
-
-/* One usable world-model object, with its total uncertainty. */
-struct cb_loc_obs {
-    int kind;          /* enum cb_object_kind */
-    float dist;        /* m */
-    float bearing;     /* rad */
-    float x, y;        /* m, robot frame */
-    float ux, uy;      /* unit vector of the bearing */
-    float var_d;       /* m^2 of the distance term; 0 when the distance is not used */
-    float var_b;       /* rad^2 of the bearing term */
-    int age;           /* frames since the world model last saw it (0: this frame) */
-};
-
-struct cb_loc_obs_set {
-    struct cb_loc_obs obs[CB_MCL_MAX_OBS];
-    int n;
-    int n_posts;       /* goal posts among them: they break the field's symmetry */
-    /* Pose-independent parts of the inter-percept terms, for i < j with distances. */
-    float pair_dist[CB_MCL_MAX_OBS][CB_MCL_MAX_OBS]; /* m between the two percepts */
-    float pair_inv_var[CB_MCL_MAX_OBS][CB_MCL_MAX_OBS]; /* 1/m^2 of their difference to the map's */
-};
 
 /* The four X-MCL extensions (0 off, 1 on). */
 struct cb_mcl_ext {
@@ -124,13 +102,11 @@ struct cb_mcl_params {
     float lines_window;      /* m, fresh half-window while no post is known */
     float lines_window_theta; /* rad, likewise */
     /* sensor resetting (cb/sensor_reset.h) driven by Augmented MCL's averages */
-    int reset_max_age;       /* frames: posts and circle seen at most this long ago are anchors */
+    struct cb_sensor_reset_params reset;
     float reset_alpha_slow;  /* per step, long-term average of the mean particle likelihood */
     float reset_alpha_fast;  /* per step, short-term average */
     float reset_share_max;   /* most of the set replaced per step because fast < slow */
     float reset_of_fresh;    /* share of the fresh particles drawn from the percepts when a post is seen */
-    float reset_sd_xy;       /* m, spread added around a triangulated pose */
-    float reset_sd_theta;    /* rad, likewise for heading */
 };
 
 struct cb_mcl_particle {

@@ -14,7 +14,7 @@
 
 #include "cb/field.h"
 #include "cb/geometry.h"
-#include "cb/mcl.h"
+#include "cb/loc_obs.h"
 #include "cb/rng.h"
 
 #define CB_SENSOR_RESET_MAX_ANCHORS 5
@@ -39,17 +39,26 @@ struct cb_sensor_reset {
     float tri_residual;           /* m, rms residual of that alignment */
 };
 
-/* Collects the anchors of obs seen at most max_age frames ago and
- * triangulates them when there are two or more. Returns the number of posts
- * among them (0: the step allows no sensor reset). */
-int cb_sensor_reset_prepare(const struct cb_landmark_map *map, const struct cb_loc_obs_set *obs, int max_age,
-                            struct cb_sensor_reset *r);
+struct cb_sensor_reset_params {
+    int max_age;          /* frames: landmarks seen at most this long ago are anchors */
+    float max_sd_dist;    /* m, landmarks whose distance sigma is larger are not anchors */
+    float pair_gate;      /* m, anchors are triangulated only when every two are as far apart as
+                           * their landmarks within this (else the surest post's circle is used) */
+    float sd_xy;          /* m, spread added around a triangulated pose */
+    float sd_theta;       /* rad, spread added to every sample's heading */
+};
+
+/* Collects the anchors of obs (see the header and p) and triangulates them
+ * when there are two or more that agree. Returns the number of posts among
+ * them (0: the step allows no sensor reset). */
+int cb_sensor_reset_prepare(const struct cb_landmark_map *map, const struct cb_loc_obs_set *obs,
+                            const struct cb_sensor_reset_params *p, struct cb_sensor_reset *r);
 
 /* Draws a pose consistent with the prepared percepts into *out: around the
- * triangulated pose (sd_xy m, sd_theta rad, added to the percepts' own
- * noise), or along the one post's circle inside bounds (x0..x1, y0..y1, m).
+ * triangulated pose (p->sd_xy, p->sd_theta, with the alignment's residual),
+ * or along the surest post's circle inside bounds (x0, x1, y0, y1 in m).
  * Returns 0, or -1 (out untouched) when r has no post. */
-int cb_sensor_reset_sample(const struct cb_sensor_reset *r, float sd_xy, float sd_theta, const float bounds[4],
-                           struct cb_rng *rng, struct cb_pose2d *out);
+int cb_sensor_reset_sample(const struct cb_sensor_reset *r, const struct cb_sensor_reset_params *p,
+                           const float bounds[4], struct cb_rng *rng, struct cb_pose2d *out);
 
 #endif

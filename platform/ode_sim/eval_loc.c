@@ -40,7 +40,8 @@ static const char usage[] =
     "its rendered camera, the player's vision, world model and the chosen localization engine (default:\n"
     "DIR/loc.ini's), from an unknown start; kidnapped (teleported) at half time. Prints\n"
     "  loc: engine=NAME seed=N pos_err_med=... pos_err_p95=... head_err_med_deg=... head_err_p95_deg=...\n"
-    "       converge_s=... kidnap_recover_s=... mirrored_s=... frames=... falls=... sim_s=... wall_s=...\n"
+    "       converge_s=... kidnap_recover_s=... mirrored_s=... walk_head_err_med_deg=... frames=... falls=...\n"
+    "       sim_s=... wall_s=... (walk_head_err: against the feet's mean heading instead of the torso's)\n"
     "Errors skip the first 10 s after the start and after the kidnap; converge_s and kidnap_recover_s\n"
     "are the times until the error stays below 0.3 m (-1: never). Defaults: --seed 1 --duration 120\n"
     "--config config --body DIR/nao_body.ini. --trace writes truth and estimate per frame (field frame of\n"
@@ -65,7 +66,8 @@ struct loc_eval_args {
 struct loc_sample {
     double t;             /* s */
     float pos_err;        /* m */
-    float head_err;       /* rad, absolute */
+    float head_err;       /* rad, absolute, against the torso's heading */
+    float walk_head_err;  /* rad, absolute, against the feet's mean heading */
     int mirrored;
 };
 
@@ -77,7 +79,7 @@ struct loc_eval {
     struct loc_sample s[MAX_FRAMES];
     int n;
     FILE *trace;
-    float pos[MAX_FRAMES], head[MAX_FRAMES]; /* report's working copies */
+    float pos[MAX_FRAMES], head[MAX_FRAMES], walk_head[MAX_FRAMES]; /* report's working copies */
 };
 
 static int bad(const char *what, const char *arg)
@@ -174,6 +176,21 @@ static struct cb_pose2d true_pose(const struct sim_world *w)
     return cb_pose2d_make((float)p[0], (float)p[1], (float)p[2]);
 }
 
+/* The walking frame's heading: the circular mean of both feet's yaw. The
+ * torso (the robot frame of the percepts, cb/camera_matrix.h) yaws about it
+ * with every step; this is the heading the gait averages to. */
+static float walk_heading(const struct sim_world *w, const struct cb_body *b)
+{
+    double c = 0, s = 0;
+    for (int f = 0; f < 2; f++) {
+        const dReal *R = dBodyGetRotation(w->robots[0].body[b->foot_link[f]]);
+        double yaw = atan2(R[4], R[0]);
+        c += cos(yaw);
+        s += sin(yaw);
+    }
+    return (float)atan2(s, c);
+}
+
 static void request(struct sim_robot *rb, int type, const struct cb_walk_request *walk)
 {
     memset(&rb->request, 0, sizeof rb->request);
@@ -200,6 +217,7 @@ static void record(struct loc_eval *e, double t)
     if (!est->valid) {
         s->pos_err = 1e3f;
         s->head_err = CB_PI;
+        s->walk_head_err = CB_PI;
         s->mirrored = 0;
         if (e->trace)
             fprintf(e->trace, "%.3f,%.3f,%.3f,%.4f,,,,,%d,%d\n", t, truth.x, truth.y, truth.theta,
@@ -208,6 +226,7 @@ static void record(struct loc_eval *e, double t)
     }
     s->pos_err = hypotf(q.x - truth.x, q.y - truth.y);
     s->head_err = fabsf(cb_angle_diff(q.theta, truth.theta));
+    s->walk_head_err = fabsf(cb_angle_diff(q.theta, walk_heading(&e->world, &e->body)));
     float mirror = hypotf(q.x + truth.x, q.y + truth.y);
     s->mirrored = s->pos_err > CONVERGED_M && mirror < s->pos_err;
     if (e->trace)
@@ -255,7 +274,7 @@ static double wall_now(void)
 
 static void report(struct loc_eval *e, const struct loc_eval_args *a, double kidnap_t, double end_t, double wall)
 {
-    float *pos = e->pos, *head = e->head;
+    float *pos = e->pos, *head = e->head, *walk_head = e->walk_head;
     int m = 0, mirrored = 0;
     for (int k = 0; k < e->n; k++) {
         const struct loc_sample *s = &e->s[k];
@@ -265,14 +284,17 @@ static void report(struct loc_eval *e, const struct loc_eval_args *a, double kid
             continue;
         pos[m] = s->pos_err;
         head[m] = s->head_err * (180.0f / CB_PI);
+        walk_head[m] = s->walk_head_err * (180.0f / CB_PI);
         m++;
     }
     float pm = quantile(pos, m, 0.5f), p95 = quantile(pos, m, 0.95f);
     float hm = quantile(head, m, 0.5f), h95 = quantile(head, m, 0.95f);
+    float wm = quantile(walk_head, m, 0.5f);
     printf("loc: engine=%s seed=%llu pos_err_med=%.3f pos_err_p95=%.3f head_err_med_deg=%.2f head_err_p95_deg=%.2f "
-           "converge_s=%.2f kidnap_recover_s=%.2f mirrored_s=%.2f frames=%d falls=%d sim_s=%.1f wall_s=%.1f\n",
+           "converge_s=%.2f kidnap_recover_s=%.2f mirrored_s=%.2f walk_head_err_med_deg=%.2f frames=%d falls=%d "
+           "sim_s=%.1f wall_s=%.1f\n",
            cb_loc_engine_name(e->config.loc.engine), (unsigned long long)a->seed, pm, p95, hm, h95,
-           settle_time(e, 0, kidnap_t), settle_time(e, kidnap_t, end_t + 1), mirrored / 15.0, e->n,
+           settle_time(e, 0, kidnap_t), settle_time(e, kidnap_t, end_t + 1), mirrored / 15.0, wm, e->n,
            e->world.robots[0].falls, end_t, wall);
 }
 

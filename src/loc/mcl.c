@@ -51,13 +51,15 @@ void cb_mcl_default_params(struct cb_mcl_params *p)
     p->spread_min = 0.2f;
     p->lines_window = 0.5f;
     p->lines_window_theta = 0.3f;
-    p->reset_max_age = 2;
+    p->reset.max_age = 2;
+    p->reset.max_sd_dist = 0.3f;
+    p->reset.pair_gate = 0.3f;
+    p->reset.sd_xy = 0.1f;
+    p->reset.sd_theta = 0.05f;
     p->reset_alpha_slow = 0.02f;
-    p->reset_alpha_fast = 0.3f;
+    p->reset_alpha_fast = 0.1f;
     p->reset_share_max = 0.3f;
     p->reset_of_fresh = 0.5f;
-    p->reset_sd_xy = 0.1f;
-    p->reset_sd_theta = 0.05f;
 }
 
 static int is_post(int kind)
@@ -620,10 +622,10 @@ void cb_mcl_resample(struct cb_mcl *m, const struct cb_mcl_params *p, const stru
     if (ext->adaptive_count && m->valid)
         keep *= clampf(m->confidence / p->keep_full_conf, p->keep_min, 1.0f);
     struct cb_sensor_reset reset;
-    int can_reset = cb_sensor_reset_prepare(map, obs, p->reset_max_age, &reset) > 0;
-    if (can_reset)
-        keep *= 1.0f - cb_mcl_reset_share(m, p);
-    int n_keep = (int)lroundf(keep * (float)n);
+    int can_reset = cb_sensor_reset_prepare(map, obs, &p->reset, &reset) > 0;
+    float aug = can_reset ? cb_mcl_reset_share(m, p) : 0.0f;
+    int n_aug = (int)lroundf(aug * (float)n);
+    int n_keep = (int)lroundf(keep * (1.0f - aug) * (float)n);
     n_keep = n_keep < 1 ? 1 : (n_keep > n ? n : n_keep);
     cb_mcl_resample_low_variance(m->p, m->n, m->next, n_keep, rng);
     int lines_only = obs->n_posts == 0 && m->valid;
@@ -636,12 +638,15 @@ void cb_mcl_resample(struct cb_mcl *m, const struct cb_mcl_params *p, const stru
         h = fminf(h, p->lines_window);
         ht = fminf(ht, p->lines_window_theta);
     }
-    /* Sensor resetting: part of the fresh particles where the percepts put the robot. */
-    int n_reset = can_reset ? (int)lroundf(p->reset_of_fresh * (float)(n - n_keep)) : 0;
+    /* Sensor resetting: Augmented MCL's share (the particles have lost the
+     * percepts) and reset_of_fresh of the other fresh ones are drawn where the
+     * percepts put the robot. */
+    int n_reset = can_reset ? n_aug + (int)lroundf(p->reset_of_fresh * (float)(n - n_keep - n_aug)) : 0;
+    n_reset = n_reset > n - n_keep ? n - n_keep : n_reset;
     float box[4] = {b.x0, b.x1, b.y0, b.y1};
     for (int k = n_keep; k < n_keep + n_reset; k++) {
         struct cb_pose2d q;
-        (void)cb_sensor_reset_sample(&reset, p->reset_sd_xy, p->reset_sd_theta, box, rng, &q);
+        (void)cb_sensor_reset_sample(&reset, &p->reset, box, rng, &q);
         q.x = clampf(q.x, b.x0, b.x1);
         q.y = clampf(q.y, b.y0, b.y1);
         set_particle(&m->next[k], q, 0.0f);

@@ -20,7 +20,7 @@ done
 
 num='-?[0-9]+(\.[0-9]+)?'
 out=$("$E" loc --engine mcl --seed 5 --duration 3 --quiet); check "a 3 s run" $?
-echo "$out" | grep -qE "^loc: engine=mcl seed=5 pos_err_med=$num pos_err_p95=$num head_err_med_deg=$num head_err_p95_deg=$num converge_s=$num kidnap_recover_s=$num mirrored_s=$num frames=45 falls=[0-9]+ sim_s=3.0 wall_s=$num$"
+echo "$out" | grep -qE "^loc: engine=mcl seed=5 pos_err_med=$num pos_err_p95=$num head_err_med_deg=$num head_err_p95_deg=$num converge_s=$num kidnap_recover_s=$num mirrored_s=$num walk_head_err_med_deg=$num frames=45 falls=[0-9]+ sim_s=3.0 wall_s=$num$"
 check "figure line with every key, 15 frames per second" $?
 again=$("$E" loc --engine mcl --seed 5 --duration 3 --quiet)
 [ "$(echo "$out" | sed 's/ wall_s=.*//')" = "$(echo "$again" | sed 's/ wall_s=.*//')" ]; check "same seed, same figures" $?
