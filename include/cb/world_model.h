@@ -32,6 +32,7 @@ struct cb_world_model_params {
     float obs_dist_rel;          /* observation sigma of d as a fraction of d */
     float obs_dist_min;          /* m, floor of that sigma */
     float obs_bearing;           /* rad, observation sigma of theta */
+    float post_no_foot;          /* factor on the distance sigma of a post whose foot is not in the image */
     float odo_trans_rel;         /* sigma added per metre walked, as a fraction of it */
     float odo_rot_rel;           /* rad of sigma added per rad turned */
     float odo_rot_gain;          /* factor on the odometry's turn (the walk's over-reports it) */

@@ -14,6 +14,7 @@ static const struct cb_param_desc world_model_params[] = {
     CB_PARAM_F(struct cb_world_model_params, "observation", "dist_rel", obs_dist_rel, 0.001, 1.0),
     CB_PARAM_F(struct cb_world_model_params, "observation", "dist_min", obs_dist_min, 0.001, 1.0),
     CB_PARAM_F(struct cb_world_model_params, "observation", "bearing", obs_bearing, 0.0001, 1.0),
+    CB_PARAM_F(struct cb_world_model_params, "observation", "post_no_foot", post_no_foot, 1.0, 100.0),
     CB_PARAM_F(struct cb_world_model_params, "odometry", "trans_rel", odo_trans_rel, 0.0, 2.0),
     CB_PARAM_F(struct cb_world_model_params, "odometry", "rot_rel", odo_rot_rel, 0.0, 2.0),
     CB_PARAM_F(struct cb_world_model_params, "odometry", "rot_gain", odo_rot_gain, 0.0, 2.0),
@@ -37,6 +38,7 @@ void cb_world_model_default_params(struct cb_world_model_params *p)
     p->obs_dist_rel = 0.10f;
     p->obs_dist_min = 0.03f;
     p->obs_bearing = 0.035f;
+    p->post_no_foot = 3.0f;
     p->odo_trans_rel = 0.20f;
     p->odo_rot_rel = 0.50f;
     p->odo_rot_gain = 0.85f;
@@ -116,9 +118,10 @@ static void move_objects(const struct cb_world_model_params *p, struct cb_pose2d
 
 /* Identity models: each component is an independent scalar filter. */
 static void update_object(const struct cb_world_model_params *p, struct cb_object_estimate *o, float dist,
-                          float bearing)
+                          float bearing, float dist_sd_scale)
 {
     struct obs_noise n = noise_for(p, dist);
+    n.var_dist *= dist_sd_scale * dist_sd_scale;
     if (o->known) {
         float dd = dist - o->dist, db = cb_angle_diff(bearing, o->bearing);
         float m2 = dd * dd / (o->var_dist + n.var_dist) + db * db / (o->var_bearing + n.var_bearing);
@@ -265,17 +268,20 @@ static void correct(const struct cb_world_model_params *p, const struct cb_perce
     for (int i = 0; i < in->n_posts && i < CB_MAX_POSTS; i++) {
         const struct cb_post_percept *s = &in->posts[i];
         if (s->id >= 0 && s->id < CB_POST_ID_NUM)
-            update_object(p, &w->objects[CB_WM_SLOT_POSTS + s->id], s->dist, s->bearing);
+            /* Without its foot in the image a post's distance comes from its
+             * width alone, which a cut-off or merged blob gets badly wrong. */
+            update_object(p, &w->objects[CB_WM_SLOT_POSTS + s->id], s->dist, s->bearing,
+                          s->foot_visible ? 1.0f : p->post_no_foot);
     }
     if (in->circle_seen) {
         struct cb_vec2 c = in->circle.centre;
-        update_object(p, &w->objects[CB_WM_SLOT_CIRCLE], cb_vec2_norm(c), cb_vec2_angle(c));
+        update_object(p, &w->objects[CB_WM_SLOT_CIRCLE], cb_vec2_norm(c), cb_vec2_angle(c), 1.0f);
     }
     for (int i = 0; i < in->n_corners && i < CB_MAX_CORNERS; i++) {
         const struct cb_corner_percept *k = &in->corners[i];
         int kind = k->type == CB_CORNER_T ? CB_OBJ_CORNER_T : CB_OBJ_CORNER_L;
         struct cb_object_estimate *o = corner_track(p, w, kind, k->pos);
-        update_object(p, o, cb_vec2_norm(k->pos), cb_vec2_angle(k->pos));
+        update_object(p, o, cb_vec2_norm(k->pos), cb_vec2_angle(k->pos), 1.0f);
     }
     if (in->n_balls > 0) {
         const struct cb_ball_percept *best = &in->balls[0];
