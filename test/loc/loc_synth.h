@@ -106,6 +106,7 @@ static inline void loc_synth_percepts(const struct cb_landmark_map *map, struct 
             q->dist = dist;
             q->bearing = bearing;
             q->confidence = 1.0f;
+            q->foot_visible = 1; /* distance noise of a post seen whole */
         } else if (kind == CB_OBJ_CIRCLE) {
             pc->circle_seen = 1;
             pc->circle.centre = cb_vec2_polar(dist, bearing);

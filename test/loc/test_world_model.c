@@ -29,6 +29,7 @@ static void see_post(int id, float dist, float bearing)
     percepts.posts[0].dist = dist;
     percepts.posts[0].bearing = bearing;
     percepts.posts[0].confidence = 1.0f;
+    percepts.posts[0].foot_visible = 1;
 }
 
 static void see_ball(float dist, float bearing)
@@ -61,6 +62,18 @@ static void test_defaults_are_the_reports_frame_counts(void **state)
     for (int i = 0; i < world.n_objects; i++)
         assert_int_equal(world.objects[i].known, 0);
     assert_int_equal(world.ball.known, 0);
+}
+
+static void test_post_without_its_foot_gets_a_wider_distance_sigma(void **state)
+{
+    (void)state;
+    see_post(CB_POST_YELLOW_LEFT, 2.0f, 0.3f);
+    percepts.posts[0].foot_visible = 0;
+    step(0);
+    const struct cb_object_estimate *o = post(CB_POST_YELLOW_LEFT);
+    /* (0.10 * 2 m * post_no_foot 3)^2; the bearing keeps its sigma */
+    assert_near(o->var_dist, 0.36, 1e-6);
+    assert_near(o->var_bearing, 0.035 * 0.035, 1e-8);
 }
 
 static void test_first_observation_initialises_with_observation_noise(void **state)
@@ -269,6 +282,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test_setup(test_defaults_are_the_reports_frame_counts, setup),
         cmocka_unit_test_setup(test_first_observation_initialises_with_observation_noise, setup),
+        cmocka_unit_test_setup(test_post_without_its_foot_gets_a_wider_distance_sigma, setup),
         cmocka_unit_test_setup(test_second_observation_fuses_by_hand, setup),
         cmocka_unit_test_setup(test_walking_towards_object_shortens_its_distance, setup),
         cmocka_unit_test_setup(test_turning_left_moves_bearings_right, setup),
