@@ -78,6 +78,7 @@ struct cb_mcl_params {
                               * model repeats its memory every step: tempered, correlated evidence) */
     int max_obs;             /* most objects used per step: posts and circle first, then the surest corners */
     int max_age;             /* frames: objects unseen longer are not used (the particles carry the past) */
+    float post_swap;         /* probability vision swapped a post's left and right (0: trusted) */
     int corner_any_kind;     /* 1: a corner percept may be any line junction (L, T, circle crossing) */
     /* resampling and estimate */
     float random_share;      /* share of fresh particles per resampling */

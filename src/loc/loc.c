@@ -38,6 +38,7 @@ static const struct cb_param_desc loc_params[] = {
     CB_PARAM_I(P, "mcl", "max_obs", mcl.max_obs, 1, CB_MCL_MAX_OBS),
     CB_PARAM_I(P, "mcl", "max_age", mcl.max_age, 0, 100000),
     CB_PARAM_B(P, "mcl", "corner_any_kind", mcl.corner_any_kind),
+    CB_PARAM_F(P, "mcl", "post_swap", mcl.post_swap, 0.0, 0.5),
     CB_PARAM_F(P, "mcl", "random_share", mcl.random_share, 0.0, 1.0),
     CB_PARAM_F(P, "mcl", "best_share", mcl.best_share, 0.001, 1.0),
     CB_PARAM_F(P, "mcl", "best_gate", mcl.best_gate, 0.01, 20.0),

@@ -33,6 +33,7 @@ void cb_mcl_default_params(struct cb_mcl_params *p)
     p->max_obs = 10;
     p->max_age = 1;
     p->corner_any_kind = 0;
+    p->post_swap = 0.1f;
     p->max_pairs = 12;
     p->random_share = 0.03f;
     p->best_share = 0.2f;
@@ -142,6 +143,7 @@ struct prep {
     int n_kind[CB_OBJ_KIND_NUM];
     struct cb_vec2 pos[CB_OBJ_KIND_NUM][CB_FIELD_MAX_LANDMARKS];
     float log_floor;
+    float swap_cost;   /* -2 log(post_swap): error added when a post is taken for its partner; 0: off */
     float const_sum;
     int const_terms;
     int pairs[CB_MCL_MAX_PAIRS][2];
@@ -176,6 +178,7 @@ static void prepare(const struct cb_mcl_params *p, const struct cb_mcl_ext *ext,
         memcpy(q->pos[CB_OBJ_CORNER_T], q->pos[CB_OBJ_CORNER_L], sizeof q->pos[0]);
     }
     q->log_floor = logf(p->lik_floor);
+    q->swap_cost = p->post_swap > 0.0f ? -2.0f * logf(p->post_swap) : 0.0f;
     q->const_sum = 0.0f;
     q->const_terms = 0;
     q->n_pairs = 0;
@@ -202,6 +205,27 @@ static void prepare(const struct cb_mcl_params *p, const struct cb_mcl_ext *ext,
             }
         }
     }
+}
+
+/* Squared Mahalanobis error of percept o against landmark l from pose (c, s:
+ * its cos and sin), with the extra model widening of R-MCL's cells. */
+static float term_error(const struct cb_loc_obs *o, const struct cb_vec2 *l, struct cb_pose2d pose, float c, float s,
+                        float extra_xy, float extra_theta)
+{
+    float dx = l->x - pose.x, dy = l->y - pose.y;
+    float rx = c * dx + s * dy, ry = -s * dx + c * dy; /* landmark in the robot frame */
+    float ed = sqrtf(rx * rx + ry * ry);
+    float r = maxf(ed, 0.3f);
+    float vb = o->var_b + extra_theta * extra_theta + (extra_xy / r) * (extra_xy / r);
+    /* sin of the bearing error from the cross product of the two directions;
+     * behind the robot it is the floor's business. */
+    float cr = (o->ux * ry - o->uy * rx) / maxf(ed, 1e-6f);
+    float e = (o->ux * rx + o->uy * ry) > 0.0f ? cr * cr / vb : 1e9f;
+    if (o->var_d > 0.0f) {
+        float dd = o->dist - ed;
+        e += dd * dd / (o->var_d + extra_xy * extra_xy);
+    }
+    return e;
 }
 
 /* Returns the log-likelihood (the sum of the terms); writes the log of the
@@ -237,18 +261,12 @@ static float log_likelihood(const struct prep *q, const struct cb_mcl_ext *ext, 
         assoc[i] = l;
         if (!l)
             continue;
-        float dx = l->x - pose.x, dy = l->y - pose.y;
-        float rx = c * dx + s * dy, ry = -s * dx + c * dy; /* landmark in the robot frame */
-        float ed = sqrtf(rx * rx + ry * ry);
-        float r = maxf(ed, 0.3f);
-        float vb = o->var_b + extra_theta * extra_theta + (extra_xy / r) * (extra_xy / r);
-        /* sin of the bearing error from the cross product of the two directions;
-         * behind the robot it is the floor's business. */
-        float cr = (o->ux * ry - o->uy * rx) / maxf(ed, 1e-6f);
-        float e = (o->ux * rx + o->uy * ry) > 0.0f ? cr * cr / vb : 1e9f;
-        if (o->var_d > 0.0f) {
-            float dd = o->dist - ed;
-            e += dd * dd / (o->var_d + extra_xy * extra_xy);
+        float e = term_error(o, l, pose, c, s, extra_xy, extra_theta);
+        if (q->swap_cost > 0.0f && is_post(o->kind) && q->n_kind[o->kind ^ 1] > 0) {
+            /* Vision may have told left from right wrongly: the other post of
+             * the goal, at the cost of that mistake's probability. */
+            float e_swap = term_error(o, &q->pos[o->kind ^ 1][0], pose, c, s, extra_xy, extra_theta) + q->swap_cost;
+            e = e_swap < e ? e_swap : e;
         }
         sum += maxf(-0.5f * e, q->log_floor);
         terms++;

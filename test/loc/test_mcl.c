@@ -462,6 +462,8 @@ static void two_posts(const struct cb_landmark_map *map, struct cb_pose2d truth,
         o->kind = kind;
         o->dist = cb_vec2_norm(r);
         o->bearing = cb_vec2_angle(r);
+        o->ux = cosf(o->bearing);
+        o->uy = sinf(o->bearing);
         o->var_d = 0.01f;
         o->var_b = 0.001f;
     }
@@ -558,6 +560,29 @@ static void test_estimate_moves_to_a_heavier_cluster_only_after_switch_steps(voi
     assert_near(m.estimate.y, b.y, 1e-5);
 }
 
+static void test_a_post_seen_as_its_partner_costs_the_swap_probability(void **state)
+{
+    (void)state;
+    struct cb_mcl_params p;
+    struct cb_landmark_map map;
+    struct cb_loc_obs_set obs;
+    const struct cb_pose2d truth = cb_pose2d_make(0.5f, -0.3f, 0.4f);
+    cb_mcl_default_params(&p);
+    cb_field_landmarks(&cb_field_2008, 1, &map);
+    two_posts(&map, truth, &obs);
+    obs.n = 1;
+    obs.n_posts = 1;
+    obs.obs[0].kind ^= 1; /* the left post labelled right (or the reverse) */
+    obs.obs[0].ux = cosf(obs.obs[0].bearing);
+    obs.obs[0].uy = sinf(obs.obs[0].bearing);
+    p.post_swap = 0.1f;
+    /* exact for the partner: the term is log(post_swap) */
+    assert_near(cb_mcl_log_likelihood(&p, &no_ext, &map, &obs, truth, 0, 0), logf(0.1f), 1e-4);
+    p.post_swap = 0.0f;
+    /* trusted labels: the (1.4 m off) post gives the floor */
+    assert_near(cb_mcl_log_likelihood(&p, &no_ext, &map, &obs, truth, 0, 0), logf(p.lik_floor), 1e-4);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -580,6 +605,7 @@ int main(void)
         cmocka_unit_test(test_a_lost_filter_draws_its_reset_share_where_the_posts_put_the_robot),
         cmocka_unit_test(test_objects_unseen_longer_than_max_age_are_not_used),
         cmocka_unit_test(test_estimate_moves_to_a_heavier_cluster_only_after_switch_steps),
+        cmocka_unit_test(test_a_post_seen_as_its_partner_costs_the_swap_probability),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
