@@ -2,13 +2,18 @@
  * Kaplan et al. 2006), on the world model's known stationary objects.
  *
  * One step: odometry prediction with noise; importance weights from the
- * bearing and (where usable) distance of every known world-model object
- * against the landmark map (posts and the centre circle by identity, corners
- * by the best-matching map corner of the same kind, per particle); the best
- * estimate, the mean of the highest-likelihood subset around the best
- * particle (circular mean for heading), with a confidence in [0, 1] and a
- * 3x3 covariance; low-variance resampling with a share of fresh particles
- * against kidnapping.
+ * bearing and (where usable) distance of every world-model object seen within
+ * max_age frames (older memory was moved by the same odometry as the
+ * particles: re-weighing it would count one sighting many times) against the
+ * landmark map (posts and the centre circle by identity, a post possibly as
+ * its partner with post_swap, corners by the best-matching map corner of the
+ * same kind, per particle); the best estimate, the mean of the
+ * highest-likelihood subset around the previous estimate or, once a heavier
+ * cluster has held out, the best particle (circular mean for heading), with a
+ * confidence in [0, 1] and a 3x3 covariance; low-variance resampling with a
+ * share of fresh particles against kidnapping, part of them drawn where the
+ * posts seen put the robot (sensor resetting, cb/sensor_reset.h) in the
+ * share Augmented MCL's likelihood averages ask for (1 - w_fast / w_slow).
  *
  * Likelihoods are computed in the log domain: each percept contributes
  * max(-e/2, log lik_floor) where e is its squared Mahalanobis error, so one
@@ -86,7 +91,7 @@ struct cb_mcl_params {
     float best_gate;         /* m, subset members farther from the seed are left out */
     float best_gate_theta;   /* rad, likewise for heading */
     float switch_ratio;      /* the estimate leaves the previous one's cluster for the best particle's only
-                              * when that cluster's mean likelihood is below this share of the other's */
+                              * when that cluster's weight (posterior mass) is below this share of the other's */
     int switch_steps;        /* steps in a row the other cluster must win before the estimate moves there */
     float conf_decay;        /* confidence factor per step without percepts */
     float field_margin;      /* m beyond the lines where particles may be */
@@ -171,13 +176,16 @@ void cb_mcl_init_around(struct cb_mcl *m, const struct cb_mcl_params *p, struct 
 
 /* Moves every particle by the odometry step (robot frame) with noise. */
 void cb_mcl_predict(struct cb_mcl *m, const struct cb_mcl_params *p, struct cb_pose2d step, struct cb_rng *rng);
-/* Weighs every particle by the observations (w and lik). */
+/* Weighs every particle by the observations (w and lik) and moves lik_mean,
+ * w_slow and w_fast (the first weighing sets both averages to lik_mean). */
 void cb_mcl_weigh(struct cb_mcl *m, const struct cb_mcl_params *p, const struct cb_mcl_ext *ext,
                   const struct cb_landmark_map *map, const struct cb_loc_obs_set *obs);
 /* Computes estimate, confidence and covariance from the last weighting.
  * The subset is seeded at the previous estimate; with keep_previous 0 (a post
  * is known) it moves to the best particle's subset when the previous one's
- * mean likelihood is below switch_ratio times that one's. No error case. */
+ * weight (sum of w within the gate) has been below switch_ratio times that
+ * one's for switch_steps calls in a row (at once when the previous subset is
+ * empty). No error case. */
 void cb_mcl_estimate(struct cb_mcl *m, const struct cb_mcl_params *p, int keep_previous);
 /* Share (0..reset_share_max) of the set Augmented MCL refreshes now: 1 - w_fast / w_slow. */
 float cb_mcl_reset_share(const struct cb_mcl *m, const struct cb_mcl_params *p);

@@ -105,6 +105,8 @@ int cb_sensor_reset_sample(const struct cb_sensor_reset *r, const struct cb_sens
     for (int k = 0; k < r->n_anchors; k++)
         if (r->anchors[k].is_post && (!a || r->anchors[k].sd_dist < a->sd_dist))
             a = &r->anchors[k];
+    if (!a)
+        return -1; /* n_posts counts the posts among the anchors: not reached */
     struct cb_pose2d q = on_circle(a, rng);
     /* Most of a far post's circle lies off the field: a few tries find a part on it. */
     for (int tries = 0; tries < 8 && !inside(bounds, q.x, q.y); tries++)
