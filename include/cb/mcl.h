@@ -2,13 +2,18 @@
  * Kaplan et al. 2006), on the world model's known stationary objects.
  *
  * One step: odometry prediction with noise; importance weights from the
- * bearing and (where usable) distance of every known world-model object
- * against the landmark map (posts and the centre circle by identity, corners
- * by the best-matching map corner of the same kind, per particle); the best
- * estimate, the mean of the highest-likelihood subset around the best
- * particle (circular mean for heading), with a confidence in [0, 1] and a
- * 3x3 covariance; low-variance resampling with a share of fresh particles
- * against kidnapping.
+ * bearing and (where usable) distance of every world-model object seen within
+ * max_age frames (older memory was moved by the same odometry as the
+ * particles: re-weighing it would count one sighting many times) against the
+ * landmark map (posts and the centre circle by identity, a post possibly as
+ * its partner with post_swap, corners by the best-matching map corner of the
+ * same kind, per particle); the best estimate, the mean of the
+ * highest-likelihood subset around the previous estimate or, once a heavier
+ * cluster has held out, the best particle (circular mean for heading), with a
+ * confidence in [0, 1] and a 3x3 covariance; low-variance resampling with a
+ * share of fresh particles against kidnapping, part of them drawn where the
+ * posts seen put the robot (sensor resetting, cb/sensor_reset.h) in the
+ * share Augmented MCL's likelihood averages ask for (1 - w_fast / w_slow).
  *
  * Likelihoods are computed in the log domain: each percept contributes
  * max(-e/2, log lik_floor) where e is its squared Mahalanobis error, so one
@@ -44,31 +49,10 @@
 
 #include "cb/field.h"
 #include "cb/limits.h"
+#include "cb/loc_obs.h"
 #include "cb/rng.h"
+#include "cb/sensor_reset.h"
 #include "cb/world.h"
-
-#define CB_MCL_MAX_OBS CB_MAX_LANDMARKS
-#define CB_MCL_MAX_PAIRS 64
-
-/* One usable world-model object, with its total uncertainty. */
-struct cb_loc_obs {
-    int kind;          /* enum cb_object_kind */
-    float dist;        /* m */
-    float bearing;     /* rad */
-    float x, y;        /* m, robot frame */
-    float ux, uy;      /* unit vector of the bearing */
-    float var_d;       /* m^2 of the distance term; 0 when the distance is not used */
-    float var_b;       /* rad^2 of the bearing term */
-};
-
-struct cb_loc_obs_set {
-    struct cb_loc_obs obs[CB_MCL_MAX_OBS];
-    int n;
-    int n_posts;       /* goal posts among them: they break the field's symmetry */
-    /* Pose-independent parts of the inter-percept terms, for i < j with distances. */
-    float pair_dist[CB_MCL_MAX_OBS][CB_MCL_MAX_OBS]; /* m between the two percepts */
-    float pair_inv_var[CB_MCL_MAX_OBS][CB_MCL_MAX_OBS]; /* 1/m^2 of their difference to the map's */
-};
 
 /* The four X-MCL extensions (0 off, 1 on). */
 struct cb_mcl_ext {
@@ -95,14 +79,20 @@ struct cb_mcl_params {
     float age_var_bearing;   /* rad^2 added per frame an object has been unseen (memory is stale) */
     float age_var_dist;      /* (fraction of the distance)^2 added per frame unseen */
     float lik_floor;         /* lowest likelihood of one percept (outlier robustness) */
+    float obs_power;         /* exponent on a step's likelihood in the importance weights (the world
+                              * model repeats its memory every step: tempered, correlated evidence) */
     int max_obs;             /* most objects used per step: posts and circle first, then the surest corners */
+    int max_age;             /* frames: objects unseen longer are not used (the particles carry the past) */
+    float post_swap;         /* probability vision swapped a post's left and right (0: trusted) */
+    int corner_any_kind;     /* 1: a corner percept may be any line junction (L, T, circle crossing) */
     /* resampling and estimate */
     float random_share;      /* share of fresh particles per resampling */
     float best_share;        /* share of highest-likelihood particles for the estimate */
     float best_gate;         /* m, subset members farther from the seed are left out */
     float best_gate_theta;   /* rad, likewise for heading */
     float switch_ratio;      /* the estimate leaves the previous one's cluster for the best particle's only
-                              * when that cluster's mean likelihood is below this share of the other's */
+                              * when that cluster's weight (posterior mass) is below this share of the other's */
+    int switch_steps;        /* steps in a row the other cluster must win before the estimate moves there */
     float conf_decay;        /* confidence factor per step without percepts */
     float field_margin;      /* m beyond the lines where particles may be */
     /* X-MCL */
@@ -117,6 +107,12 @@ struct cb_mcl_params {
     /* symmetry guard */
     float lines_window;      /* m, fresh half-window while no post is known */
     float lines_window_theta; /* rad, likewise */
+    /* sensor resetting (cb/sensor_reset.h) driven by Augmented MCL's averages */
+    struct cb_sensor_reset_params reset;
+    float reset_alpha_slow;  /* per step, long-term average of the mean particle likelihood */
+    float reset_alpha_fast;  /* per step, short-term average */
+    float reset_share_max;   /* most of the set replaced per step because fast < slow */
+    float reset_of_fresh;    /* share of the fresh particles drawn from the percepts when a post is seen */
 };
 
 struct cb_mcl_particle {
@@ -134,6 +130,11 @@ struct cb_mcl {
     struct cb_pose2d estimate;
     float confidence;        /* 0..1 */
     float cov[9];            /* 3x3 row-major of (x, y, theta) */
+    float lik_mean;          /* 0..1, mean particle likelihood of the last weighting */
+    float w_slow, w_fast;    /* 0..1, its long- and short-term averages (0: none yet) */
+    int n_reset;             /* particles drawn from the percepts at the last resampling */
+    struct cb_pose2d challenger; /* field frame, the other cluster that beat the estimate's last step */
+    int challenger_steps;    /* steps in a row it has (0: none) */
 };
 
 /* Draws a fresh particle pose (R-MCL's grid); ctx is the sampler's state. */
@@ -175,17 +176,25 @@ void cb_mcl_init_around(struct cb_mcl *m, const struct cb_mcl_params *p, struct 
 
 /* Moves every particle by the odometry step (robot frame) with noise. */
 void cb_mcl_predict(struct cb_mcl *m, const struct cb_mcl_params *p, struct cb_pose2d step, struct cb_rng *rng);
-/* Weighs every particle by the observations (w and lik). */
+/* Weighs every particle by the observations (w and lik) and moves lik_mean,
+ * w_slow and w_fast (the first weighing sets both averages to lik_mean). */
 void cb_mcl_weigh(struct cb_mcl *m, const struct cb_mcl_params *p, const struct cb_mcl_ext *ext,
                   const struct cb_landmark_map *map, const struct cb_loc_obs_set *obs);
 /* Computes estimate, confidence and covariance from the last weighting.
  * The subset is seeded at the previous estimate; with keep_previous 0 (a post
  * is known) it moves to the best particle's subset when the previous one's
- * mean likelihood is below switch_ratio times that one's. No error case. */
+ * weight (sum of w within the gate) has been below switch_ratio times that
+ * one's for switch_steps calls in a row (at once when the previous subset is
+ * empty). No error case. */
 void cb_mcl_estimate(struct cb_mcl *m, const struct cb_mcl_params *p, int keep_previous);
-/* Resamples with the fresh share of the extensions; sampler may be NULL. */
+/* Share (0..reset_share_max) of the set Augmented MCL refreshes now: 1 - w_fast / w_slow. */
+float cb_mcl_reset_share(const struct cb_mcl *m, const struct cb_mcl_params *p);
+/* Resamples with the fresh share of the extensions and of cb_mcl_reset_share;
+ * with a post seen recently, reset_of_fresh of the fresh particles are drawn
+ * from the percepts (sensor resetting), the rest from sampler (may be NULL),
+ * the adaptive window or the whole field. */
 void cb_mcl_resample(struct cb_mcl *m, const struct cb_mcl_params *p, const struct cb_mcl_ext *ext,
-                     const struct cb_loc_obs_set *obs, struct cb_rng *rng, cb_mcl_sampler sampler,
+                     const struct cb_landmark_map *map, const struct cb_loc_obs_set *obs, struct cb_rng *rng, cb_mcl_sampler sampler,
                      const void *sampler_ctx);
 
 /* One full step: predict, and with observations weigh, estimate, resample. */
