@@ -105,7 +105,7 @@ int cb_loc_engine_from_name(const char *name)
 void cb_loc_default_params(struct cb_loc_params *p)
 {
     memset(p, 0, sizeof *p);
-    p->engine = CB_LOC_XMCL;
+    p->engine = CB_LOC_RMCL;
     p->start[0] = -1.0f; /* own half, facing the opponent goal */
     p->start[1] = 0.0f;
     p->start[2] = 0.0f;

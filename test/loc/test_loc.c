@@ -73,12 +73,12 @@ static void run(int engine, uint64_t seed, struct loc_scenario *sc, struct loc_r
     loc_scenario_run(sc, &p, seed, &loc, r);
 }
 
-static void test_default_engine_is_xmcl_with_all_four_extensions(void **state)
+static void test_default_engine_is_rmcl_and_xmcl_extensions_are_on(void **state)
 {
     (void)state;
     struct cb_loc_params p;
     cb_loc_default_params(&p);
-    assert_int_equal(p.engine, CB_LOC_XMCL);
+    assert_int_equal(p.engine, CB_LOC_RMCL);
     assert_true(p.xmcl.inter_percept && p.xmcl.count_scaling && p.xmcl.adaptive_count && p.xmcl.adaptive_spread);
     assert_true(p.mcl.n_particles <= CB_MAX_PARTICLES);
 }
@@ -186,7 +186,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_odometry_steps_compose_from_start_pose),
         cmocka_unit_test(test_known_ball_is_placed_on_the_field),
-        cmocka_unit_test(test_default_engine_is_xmcl_with_all_four_extensions),
+        cmocka_unit_test(test_default_engine_is_rmcl_and_xmcl_extensions_are_on),
         cmocka_unit_test(test_every_particle_engine_converges_and_recovers_from_a_kidnap),
         cmocka_unit_test(test_sloc_converges_through_the_interface),
         cmocka_unit_test(test_estimate_never_settles_on_the_mirrored_pose_with_lines_only),
