@@ -105,6 +105,7 @@ struct sim_robot {
     dVector3 accel_vel;               /* velocity of the accelerometer point at the last cycle */
     int fallen;                       /* ground truth: torso tilt beyond fall_angle */
     int falls;                        /* transitions into fallen */
+    int parked;                       /* bodies frozen, touching nothing: held off the field (sim_robot_park) */
     /* A scenario's joint table that replaces the core's commands (until the
      * motion issue lands); used when override_on. */
     double push[3];                   /* N s, applied over the next physics step */
@@ -177,6 +178,13 @@ void sim_world_destroy(struct sim_world *w);
  * soles height above the carpet (0: standing on it), at rest. */
 void sim_robot_place(struct sim_world *w, int r, double x, double y, double yaw, const float q[CB_JOINT_COUNT],
                      double height);
+
+/* Parks robot r (on = 1) or lets it go (on = 0). A parked robot's bodies are
+ * disabled and collide with nothing, as if a handler held it off the field:
+ * a penalised robot costs no physics. Its software still runs (sensors read
+ * the frozen pose, no sole contact). Placing it again (sim_robot_place) before
+ * letting it go puts it down at rest. */
+void sim_robot_park(struct sim_world *w, int r, int on);
 
 /* One 10 ms actuator cycle: every robot's sensors -> cb_player_motion (and
  * cb_player_cognition on camera-frame cycles) -> servos; then the physics steps. */

@@ -70,13 +70,15 @@ static void enter(struct sim_referee *ref, int state)
     ref->next_packet_s = 0.0; /* announce at once */
 }
 
-/* Put down standing, as the handlers do: the robot's motion restarts in its
- * stand (a get-up under way would throw it over again); its odometry runs on
- * from where it was, so localization sees no jump but the carry itself. */
+/* Put down standing (and let go, if it was parked), as the handlers do: the
+ * robot's motion restarts in its stand (a get-up under way would throw it over
+ * again); its odometry runs on from where it was, so localization sees no jump
+ * but the carry itself. */
 static void place_standing(struct sim_world *w, int r, const double pose[3])
 {
     struct cb_player *pl = &w->robots[r].player;
     sim_robot_place(w, r, pose[0], pose[1], pose[2], pl->config.motion.stand_pose, 0.0);
+    sim_robot_park(w, r, 0);
     struct cb_odometry odo = pl->motion.odometry;
     cb_motion_init(&pl->motion, &pl->config.motion);
     pl->motion.odometry = odo;
@@ -93,6 +95,7 @@ static void remove_robot(struct sim_referee *ref, struct sim_world *w, int r, in
     double team_pose[3] = {-0.5 - 0.4 * (rr->number - 1), -3.0, M_PI / 2}, world[3];
     sim_referee_team_to_world(ref, rr->team, team_pose, world);
     place_standing(w, r, world);
+    sim_robot_park(w, r, 1); /* held there: no physics until it returns */
 }
 
 static void return_robot(struct sim_referee *ref, struct sim_world *w, int r)

@@ -391,6 +391,20 @@ void sim_robot_place(struct sim_world *w, int r, double x, double y, double yaw,
     memset(rb->accel_vel, 0, sizeof rb->accel_vel);
 }
 
+void sim_robot_park(struct sim_world *w, int r, int on)
+{
+    struct sim_robot *rb = &w->robots[r];
+    for (int i = 0; i < w->body.n_links; i++) {
+        if (rb->owner[i] != i)
+            continue;
+        if (on)
+            dBodyDisable(rb->body[i]);
+        else
+            dBodyEnable(rb->body[i]);
+    }
+    rb->parked = on;
+}
+
 /* ---------------------------------------------------------------- world */
 
 int sim_world_create(struct sim_world *w, const struct sim_params *p, const struct cb_body *body,
@@ -540,6 +554,9 @@ static void near_cb(void *data, dGeomID o1, dGeomID o2)
     const struct sim_geom_tag *t1 = dGeomGetData(o1), *t2 = dGeomGetData(o2);
     if (t1->kind == SIM_GEOM_ROBOT && t2->kind == SIM_GEOM_ROBOT && t1->robot == t2->robot)
         return; /* self collisions: only leg against leg, below */
+    if ((t1->kind == SIM_GEOM_ROBOT && w->robots[t1->robot].parked) ||
+        (t2->kind == SIM_GEOM_ROBOT && w->robots[t2->robot].parked))
+        return; /* held off the field: touches nothing */
     if (t1->kind == SIM_GEOM_GROUND || t2->kind == SIM_GEOM_GROUND) {
         /* The plane's bounding box is infinite, so ODE tests every link
          * against it; one above the plane cannot touch it. */
@@ -674,6 +691,8 @@ static void physics_step(struct sim_world *w)
 {
     for (int r = 0; r < w->n_robots; r++) {
         struct sim_robot *rb = &w->robots[r];
+        if (rb->parked)
+            continue;
         apply_servos(w, rb);
         if (rb->push_pending) {
             dBodyAddForce(rb->body[0], rb->push[0] / w->params.step, rb->push[1] / w->params.step,
@@ -685,6 +704,8 @@ static void physics_step(struct sim_world *w)
     dSpaceCollide(w->space, w, near_cb);
     for (int r = 0; r < w->n_robots; r++) {
         struct sim_robot *rb = &w->robots[r];
+        if (rb->parked)
+            continue;
         for (int i = 0; i < w->body.n_links; i++) {
             if (!rb->geom[i] || rb->tag[i].leg != 0)
                 continue;

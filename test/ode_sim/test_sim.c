@@ -183,6 +183,26 @@ static void test_armature(void **state)
     sim_world_destroy(&world);
 }
 
+/* A parked robot hangs where it was put, its soles reading nothing; let go,
+ * it drops onto the carpet. */
+static void test_parked_robot_hangs_still_until_let_go(void **state)
+{
+    (void)state;
+    make_world(1, 3);
+    sim_robot_place(&world, 0, 0.5, 0.0, 0.0, config.motion.stand_pose, 0.2);
+    sim_robot_park(&world, 0, 1);
+    double z0 = dBodyGetPosition(world.robots[0].body[0])[2];
+    run_cycles(100);
+    assert_true(dBodyGetPosition(world.robots[0].body[0])[2] == z0);
+    for (int f = 0; f < 2; f++)
+        for (int k = 0; k < CB_FSR_PER_FOOT; k++)
+            assert_true(world.robots[0].sensors.fsr[f][k] == 0.0f);
+    sim_robot_park(&world, 0, 0);
+    run_cycles(50);
+    assert_true(dBodyGetPosition(world.robots[0].body[0])[2] < z0 - 0.15);
+    sim_world_destroy(&world);
+}
+
 static void test_ball_rolls_and_stops(void **state)
 {
     (void)state;
@@ -303,6 +323,7 @@ int main(void)
         cmocka_unit_test(test_joint_limits_enforced),
         cmocka_unit_test(test_fsr_sum_is_the_weight),
         cmocka_unit_test(test_armature),
+        cmocka_unit_test(test_parked_robot_hangs_still_until_let_go),
         cmocka_unit_test(test_ball_rolls_and_stops),
         cmocka_unit_test(test_stand_six_robots),
         cmocka_unit_test(test_drop_falls),
