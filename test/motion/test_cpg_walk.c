@@ -153,6 +153,23 @@ static void test_swing_is_continuous_over_the_cycle(void **state)
     }
 }
 
+/* Rules 1-4 on chosen features of leg ls: gamma -1, leg angles (0.1, 0.2,
+ * 0.3) rad, foot angles (0.05, 0.1) rad. */
+static void leg_joints_of_chosen_features(float ls, struct cb_cpg_leg_joints *j)
+{
+    struct cb_cpg_params p = params();
+    struct cb_cpg_features f;
+    memset(&f, 0, sizeof f);
+    f.ls = ls;
+    f.gamma = -1.0f;
+    f.leg_r = 0.1f;
+    f.leg_p = 0.2f;
+    f.leg_y = 0.3f;
+    f.foot_r = 0.05f;
+    f.foot_p = 0.1f;
+    cb_cpg_leg_joints(&p, &f, j);
+}
+
 /* Rules 1-4 with gamma = -1 (n = 0.875): knee = -2 acos(0.875) = -1.0107210;
  * the right leg (ls 0 counts as right) with hip yaw 0.3: the leg angles are
  * turned into the yawed frame of the hip roll and pitch joints, the half knee
@@ -160,17 +177,8 @@ static void test_swing_is_continuous_over_the_cycle(void **state)
 static void test_leg_joints_follow_rules_one_to_four(void **state)
 {
     (void)state;
-    struct cb_cpg_params p = params();
-    struct cb_cpg_features f;
     struct cb_cpg_leg_joints j;
-    memset(&f, 0, sizeof f);
-    f.gamma = -1.0f;
-    f.leg_r = 0.1f;
-    f.leg_p = 0.2f;
-    f.leg_y = 0.3f;
-    f.foot_r = 0.05f;
-    f.foot_p = 0.1f;
-    cb_cpg_leg_joints(&p, &f, &j);
+    leg_joints_of_chosen_features(0.0f, &j);
     double k = acos(0.875); /* -0.5 * knee */
     assert_near(j.knee, -2 * k, 1e-5);
     assert_near(j.hip_y, 0.3, 1e-7);
@@ -185,18 +193,8 @@ static void test_leg_joints_follow_rules_one_to_four(void **state)
 static void test_left_leg_turns_by_its_mirrored_yaw(void **state)
 {
     (void)state;
-    struct cb_cpg_params p = params();
-    struct cb_cpg_features f;
     struct cb_cpg_leg_joints j;
-    memset(&f, 0, sizeof f);
-    f.ls = -1.0f;
-    f.gamma = -1.0f;
-    f.leg_r = 0.1f;
-    f.leg_p = 0.2f;
-    f.leg_y = 0.3f;
-    f.foot_r = 0.05f;
-    f.foot_p = 0.1f;
-    cb_cpg_leg_joints(&p, &f, &j);
+    leg_joints_of_chosen_features(-1.0f, &j);
     double k = acos(0.875);
     assert_near(j.hip_y, 0.3, 1e-7);
     assert_near(j.hip_r, cos(0.3) * 0.1 - sin(0.3) * 0.2, 1e-5);

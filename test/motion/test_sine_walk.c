@@ -5,6 +5,21 @@
 
 #include "cb/walk.h"
 
+/* One 10 ms step at forward 1 and full amplitude from where it lands the
+ * left leg's phase on `phase` (rad), with the FSRs of s. */
+static void step_to_phase(const struct cb_sine_params *p, float phase, const struct cb_sensors *s,
+                          struct cb_sine_walk *w, struct cb_engine_output *out)
+{
+    struct cb_walk_request req = {1.0f, 0, 0};
+    float q[CB_JOINT_COUNT] = {0};
+    cb_sine_engine.init(w, p, q);
+    w->level = 1.0f;
+    w->v[0] = 1.0f;
+    w->period = phase - 2 * CB_PI * p->frequency * 0.01f;
+    struct cb_engine_input in = {&req, 0, s, 0.01f};
+    cb_sine_engine.step(w, p, &in, out);
+}
+
 /* After a quarter period at full amplitude and forward 1 (sin = 1 on the left,
  * -1 on the right): left hip pitch rest + A_pitch, knee rest - 2 A_pitch, ankle
  * rest + A_pitch; hip roll A_hip_roll, ankle roll -A_ankle_roll. */
@@ -15,17 +30,10 @@ static void test_quarter_period_matches_the_equations(void **state)
     struct cb_sine_walk w;
     struct cb_sensors s;
     struct cb_engine_output out;
-    struct cb_walk_request req = {1.0f, 0, 0};
-    float q[CB_JOINT_COUNT] = {0};
     memset(&s, 0, sizeof s);
     cb_walk_default_params(&wp);
     const struct cb_sine_params *p = &wp.sine;
-    cb_sine_engine.init(&w, p, q);
-    w.level = 1.0f;
-    w.v[0] = 1.0f;
-    w.period = CB_PI / 2 - 2 * CB_PI * p->frequency * 0.01f; /* the step lands on pi/2 */
-    struct cb_engine_input in = {&req, 0, &s, 0.01f};
-    cb_sine_engine.step(&w, p, &in, &out);
+    step_to_phase(p, CB_PI / 2, &s, &w, &out);
     assert_near(w.period, CB_PI / 2, 1e-5);
     assert_near(out.position[CB_L_HIP_PITCH], p->rest_hip + p->a_pitch, 1e-5);
     assert_near(out.position[CB_L_KNEE_PITCH], p->rest_knee - 2 * p->a_pitch, 1e-5);
@@ -47,17 +55,10 @@ static void test_half_period_swings_the_feet_apart(void **state)
     struct cb_sine_walk w;
     struct cb_sensors s;
     struct cb_engine_output out;
-    struct cb_walk_request req = {1.0f, 0, 0};
-    float q[CB_JOINT_COUNT] = {0};
     memset(&s, 0, sizeof s);
     cb_walk_default_params(&wp);
     const struct cb_sine_params *p = &wp.sine;
-    cb_sine_engine.init(&w, p, q);
-    w.level = 1.0f;
-    w.v[0] = 1.0f;
-    w.period = CB_PI - 2 * CB_PI * p->frequency * 0.01f;
-    struct cb_engine_input in = {&req, 0, &s, 0.01f};
-    cb_sine_engine.step(&w, p, &in, &out);
+    step_to_phase(p, CB_PI, &s, &w, &out);
     assert_near(out.position[CB_L_HIP_PITCH], p->rest_hip + p->a_swing, 1e-5);
     assert_near(out.position[CB_L_ANKLE_PITCH], p->rest_ankle - p->a_swing, 1e-5);
     assert_near(out.position[CB_L_KNEE_PITCH], p->rest_knee, 1e-5);
@@ -76,30 +77,19 @@ static void test_swing_leg_lifts_only_as_the_fsrs_show_the_weight_moved(void **s
     struct cb_sine_walk w;
     struct cb_sensors s;
     struct cb_engine_output out;
-    struct cb_walk_request req = {1.0f, 0, 0};
-    float q[CB_JOINT_COUNT] = {0};
     memset(&s, 0, sizeof s);
     cb_walk_default_params(&wp);
     const struct cb_sine_params *p = &wp.sine;
-    struct cb_engine_input in = {&req, 0, &s, 0.01f};
     for (int i = 0; i < CB_FSR_PER_FOOT; i++)
         s.fsr[CB_FOOT_RIGHT][i] = 10.0f;
-    cb_sine_engine.init(&w, p, q);
-    w.level = 1.0f;
-    w.v[0] = 1.0f;
-    w.period = CB_PI / 2 - 2 * CB_PI * p->frequency * 0.01f;
-    cb_sine_engine.step(&w, p, &in, &out);
+    step_to_phase(p, CB_PI / 2, &s, &w, &out);
     assert_near(out.position[CB_R_HIP_PITCH], p->rest_hip, 1e-5);
     assert_near(out.position[CB_R_KNEE_PITCH], p->rest_knee, 1e-5);
     for (int i = 0; i < CB_FSR_PER_FOOT; i++) {
         s.fsr[CB_FOOT_LEFT][i] = 7.5f;
         s.fsr[CB_FOOT_RIGHT][i] = 2.5f;
     }
-    cb_sine_engine.init(&w, p, q);
-    w.level = 1.0f;
-    w.v[0] = 1.0f;
-    w.period = CB_PI / 2 - 2 * CB_PI * p->frequency * 0.01f;
-    cb_sine_engine.step(&w, p, &in, &out);
+    step_to_phase(p, CB_PI / 2, &s, &w, &out);
     assert_near(out.position[CB_R_KNEE_PITCH], p->rest_knee + 0.625f * (2 * p->a_pitch + 2 * p->a_lift), 1e-5);
     /* The support (left) leg is not gated. */
     assert_near(out.position[CB_L_HIP_PITCH], p->rest_hip + p->a_pitch, 1e-5);

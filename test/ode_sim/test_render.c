@@ -11,6 +11,7 @@
 #include "cb/game.h"
 #include "render.h"
 #include "render_sim.h"
+#include "sim_test_world.h"
 
 static struct render_scene scene;
 static struct render_frame frame, frame2;
@@ -440,14 +441,7 @@ static void test_sim_robot_view(void **state)
     static struct sim_world world;
     static struct cb_body body;
     static struct cb_player_config config;
-    struct cb_config_error e;
-    char msg[256];
-    assert_int_equal(cb_body_load_file("config/nao_body.ini", &body, &e), 0);
-    cb_player_default_config(&config);
-    assert_int_equal(cb_player_load_config("config", &config, &e), 0);
-    struct sim_params p;
-    sim_default_params(&p);
-    assert_int_equal(sim_world_create(&world, &p, &body, &config, 2, 1, msg, sizeof msg), 0);
+    sim_test_world_create(&world, &body, &config, NULL, 2, 1);
     float q[CB_JOINT_COUNT];
     memcpy(q, config.motion.stand_pose, sizeof q);
     q[CB_HEAD_PITCH] = 0.2f;

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "sim.h"
+#include "sim_test_world.h"
 #include "sim_run.h"
 
 static struct sim_world world; /* large: off the stack */
@@ -15,20 +16,9 @@ static struct cb_player_config config;
 static void make_world_armature(int n_robots, uint64_t seed, double armature_cap)
 {
     struct sim_params p;
-    struct cb_config_error e;
-    char msg[400];
-    if (cb_body_load_file("config/nao_body.ini", &body, &e) != 0) {
-        print_error("%s\n", cb_config_error_format(&e, msg, sizeof msg));
-        fail();
-    }
-    cb_player_default_config(&config);
-    if (cb_player_load_config("config", &config, &e) != 0) {
-        print_error("%s\n", cb_config_error_format(&e, msg, sizeof msg));
-        fail();
-    }
     sim_default_params(&p);
     p.armature_cap = armature_cap;
-    assert_int_equal(sim_world_create(&world, &p, &body, &config, n_robots, seed, msg, sizeof msg), 0);
+    sim_test_world_create(&world, &body, &config, &p, n_robots, seed);
 }
 
 static void make_world(int n_robots, uint64_t seed)

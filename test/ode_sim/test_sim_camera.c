@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "sim_camera.h"
+#include "sim_test_world.h"
 
 static struct sim_world world;
 static struct cb_body body;
@@ -15,14 +16,7 @@ static struct sim_camera camera;
  * engine holds the head level: a nearer ball leaves the view). */
 static void make_world(int with_camera)
 {
-    struct cb_config_error e;
-    char msg[256];
-    assert_int_equal(cb_body_load_file("config/nao_body.ini", &body, &e), 0);
-    cb_player_default_config(&config);
-    assert_int_equal(cb_player_load_config("config", &config, &e), 0);
-    struct sim_params p;
-    sim_default_params(&p);
-    assert_int_equal(sim_world_create(&world, &p, &body, &config, 1, 1, msg, sizeof msg), 0);
+    sim_test_world_create(&world, &body, &config, NULL, 1, 1);
     sim_robot_place(&world, 0, -1.0, 0.0, 0.0, config.motion.stand_pose, 0.0);
     sim_ball_place(&world, 1.0, 0.0);
     assert_int_equal(sim_camera_init(&camera, 320, NULL, 7), 0);
@@ -80,14 +74,7 @@ static int robot_off(const void *ctx, int r)
 static void test_match_camera_off_robot_and_no_truth(void **state)
 {
     (void)state;
-    struct cb_config_error e;
-    char msg[256];
-    assert_int_equal(cb_body_load_file("config/nao_body.ini", &body, &e), 0);
-    cb_player_default_config(&config);
-    assert_int_equal(cb_player_load_config("config", &config, &e), 0);
-    struct sim_params p;
-    sim_default_params(&p);
-    assert_int_equal(sim_world_create(&world, &p, &body, &config, 2, 1, msg, sizeof msg), 0);
+    sim_test_world_create(&world, &body, &config, NULL, 2, 1);
     sim_robot_place(&world, 0, -1.0, 0.0, 0.0, config.motion.stand_pose, 0.0);
     sim_robot_place(&world, 1, -1.0, 1.5, 0.0, config.motion.stand_pose, 0.0);
     sim_ball_place(&world, 1.0, 0.0);
