@@ -79,7 +79,10 @@ struct cb_plan_params {
     float kick_width;      /* m: ... and at most this far sideways from a foot's line */
     float foot_offset;     /* m: a foot's line from the robot's centre line */
     float align_tol;       /* rad: facing the target within this is aligned */
-    float near_ball;       /* m: inside this the robot aligns behind the ball instead of going to it */
+    float near_ball;       /* m: inside this, behind the ball, the robot lines up on the approach pose instead of going round */
+    float charge_s;        /* s a push lasts once started: the robot walks on blind through the ball under its camera */
+    float charge_bearing;  /* rad: a push starts with the ball at most this far off the robot's heading ... */
+    float charge_reach;    /* m: ... and at most approach_dist + this ahead, seen within the last 0.5 s */
     float shoot_range;     /* m from the opponent goal centre inside which the attacker shoots (else dribbles) */
     int use_kick;          /* 0: never kick, dribble and push instead */
     float ball_timeout;    /* s: own ball estimate older than this is not used */
@@ -120,6 +123,9 @@ struct cb_plan {
     struct cb_vec2 last_ball_rel; /* m, robot frame, at the last own sighting */
     cb_time_us last_ball_at;      /* when; 0 never */
     cb_time_us kick_since; /* when the kick now running was asked for, 0 none */
+    cb_time_us charge_until; /* the push under way ends then; 0 none */
+    cb_time_us ball_void_before; /* own ball sightings older than this are not used (the ball went under the camera in a push) */
+    int charges;           /* pushes started */
 };
 
 /* Writes the default planner parameters into p. */

@@ -33,6 +33,8 @@ struct cb_plan_view {
     struct cb_vec2 ball_rel;     /* m, robot frame (from the own world model when seen, else from ball) */
     int ball_known;              /* own recent estimate, or a teammate's */
     int ball_own;                /* the ball comes from this robot's own world model */
+    float ball_age_s;            /* s since the own world model last saw the ball (ball_own) */
+    int charging;                /* a push (cb_plan.charge_until) is under way */
     struct cb_vec2 goal_opp;     /* m, centre of the goal attacked */
     struct cb_vec2 goal_own;     /* m, centre of the goal defended */
     /* Teammates heard (active, not penalized); obstacles = their positions. */

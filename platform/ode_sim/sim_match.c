@@ -438,6 +438,22 @@ static void takeover_step(struct match *m, const struct sim_match_args *a, struc
     }
 }
 
+/* The play figures of this cycle (sim_play_stats.h). */
+static void play_stats(struct match *m, struct sim_match_result *res)
+{
+    struct sim_world *w = &m->world;
+    double err[CB_MAX_ROBOTS];
+    int kick[CB_MAX_ROBOTS];
+    for (int r = 0; r < w->n_robots; r++) {
+        const struct cb_player *pl = &w->robots[r].player;
+        double t[3];
+        truth_in_team_frame(m, r, t);
+        err[r] = hypot(pl->robot.pose.pose.x - t[0], pl->robot.pose.pose.y - t[1]);
+        kick[r] = pl->exchange.request.type == CB_MOTION_KICK;
+    }
+    sim_play_stats_step(&res->play, w, &m->ref, m->team, err, kick, SIM_CYCLE_US * 1e-6);
+}
+
 static void finish(struct match *m, struct sim_match_result *res)
 {
     struct sim_world *w = &m->world;
@@ -479,6 +495,7 @@ int sim_match_run(const struct sim_match_args *a, struct sim_match_result *res, 
 {
     memset(res, 0, sizeof *res);
     res->takeover_s = -1.0;
+    sim_play_stats_init(&res->play);
     if (a->per_team < 1 || a->per_team > CB_MAX_TEAM) {
         snprintf(err, err_size, "robots per team %d: must be 1..%d", a->per_team, CB_MAX_TEAM);
         return -1;
@@ -522,6 +539,7 @@ int sim_match_run(const struct sim_match_args *a, struct sim_match_result *res, 
             break;
         }
         network(m, a, res, w->now);
+        play_stats(m, res);
         for (int r = 0; r < w->n_robots; r++)
             if (w->robots[r].player.cognition_cycles != 0 && m->camera.frames[r] &&
                 (w->cycles % 7 == 0))
@@ -615,4 +633,10 @@ void sim_match_print(FILE *f, const char *scenario, const struct sim_match_args 
                 (unsigned long long)o->msgs_sent, (unsigned long long)o->msgs_received,
                 (unsigned long long)o->msgs_dropped, o->removals, o->stuck, o->gc_received, o->gc_ignored);
     }
+    int team[CB_MAX_ROBOTS], number[CB_MAX_ROBOTS];
+    for (int r = 0; r < res->robots; r++) {
+        team[r] = res->robot[r].team;
+        number[r] = res->robot[r].number;
+    }
+    sim_play_stats_print(f, &res->play, res->robots, team, number);
 }

@@ -13,6 +13,7 @@
 #include <stdio.h>
 
 #include "sim.h"
+#include "sim_play_stats.h"
 
 struct sim_match_args {
     uint64_t seed;
@@ -52,6 +53,7 @@ struct sim_match_result {
     double takeover_s;         /* s from the removal until a teammate is attacker; -1: not measured */
     int finished;              /* the referee blew the final whistle */
     struct sim_match_robot robot[CB_MAX_ROBOTS];
+    struct sim_play_stats play; /* reaches, touches, pushes, time fallen / removed / lost (sim_play_stats.h) */
 };
 
 /* Writes the default match: seed 1, 2 v 2, 10 min halves, market v chaser,

@@ -13,7 +13,8 @@ void sim_referee_default_params(struct sim_referee_params *p)
     p->ready_s = 20.0;      /* 2008: at most 30 s; our robots need ~15 s across a half */
     p->set_s = 2.0;
     p->halftime_s = 2.0;    /* the 10 min break has nothing to simulate */
-    p->fallen_limit_s = 10.0; /* start getting up within 5 s, then the get-up itself */
+    p->getup_start_s = 5.0;   /* 2008: a fallen robot must start getting up within 5 s */
+    p->fallen_limit_s = 25.0; /* down this long in all (get-ups failing): picked up */
     p->penalty_s = 30.0;
     p->leave_margin = 0.3;
     p->packet_period_s = 0.5;
@@ -89,7 +90,7 @@ static void remove_robot(struct sim_referee *ref, struct sim_world *w, int r, in
     struct sim_referee_robot *rr = &ref->robots[r];
     rr->penalty = penalty;
     rr->penalty_left_s = ref->params.penalty_s;
-    rr->lying_s = 0.0;
+    rr->lying_s = rr->down_s = 0.0;
     double team_pose[3] = {-0.5 - 0.4 * (rr->number - 1), -3.0, M_PI / 2}, world[3];
     sim_referee_team_to_world(ref, rr->team, team_pose, world);
     place_standing(w, r, world);
@@ -188,8 +189,15 @@ static void robot_rules(struct sim_referee *ref, struct sim_world *w, double dt)
         }
         if (ref->state != CB_GC_PLAYING)
             continue;
-        rr->lying_s = w->robots[r].fallen ? rr->lying_s + dt : 0.0;
-        if (rr->lying_s > ref->params.fallen_limit_s) {
+        /* What the referee sees: lying still, or getting up (the key-frame
+         * get-up under way counts as getting up). */
+        const struct cb_motion *mo = &w->robots[r].player.motion;
+        int getting_up = mo->engine == CB_ENGINE_KEYFRAME &&
+                         (mo->special == CB_SPECIAL_GETUP_FRONT || mo->special == CB_SPECIAL_GETUP_BACK);
+        int fallen = w->robots[r].fallen;
+        rr->down_s = fallen ? rr->down_s + dt : 0.0;
+        rr->lying_s = fallen && !getting_up ? rr->lying_s + dt : 0.0;
+        if (rr->lying_s > ref->params.getup_start_s || rr->down_s > ref->params.fallen_limit_s) {
             rr->removals_fallen++;
             remove_robot(ref, w, r, SIM_PENALTY_PICKUP);
             continue;
@@ -218,7 +226,7 @@ static void half_time(struct sim_referee *ref, struct sim_world *w)
         double pose[3];
         ref->robots[r].penalty = 0;
         ref->robots[r].penalty_left_s = 0.0;
-        ref->robots[r].lying_s = 0.0;
+        ref->robots[r].lying_s = ref->robots[r].down_s = 0.0;
         sim_referee_kickoff_pose(ref, r, pose);
         place_standing(w, r, pose);
     }

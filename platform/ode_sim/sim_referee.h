@@ -13,8 +13,10 @@
  *   and marker colours swap, the robots are put on their kick-off positions
  *   of the new side and the other team kicks off. After the second half:
  *   FINISHED.
- *   Penalties (removal for penalty_s, 30 s): a robot lying for more than
- *   fallen_limit_s (it did not get up in time), or a robot whose torso is
+ *   Penalties (removal for penalty_s, 30 s): a fallen robot that has not
+ *   started getting up within getup_start_s (the 2008 rule: 5 s; a
+ *   key-frame get-up under way counts as getting up), one down for more
+ *   than fallen_limit_s in all (its get-ups keep failing), or a robot whose torso is
  *   more than leave_margin outside the field lines (leaving the field). A
  *   removed robot stands off the field and comes back on the side line of
  *   its own half, facing into the field.
@@ -37,7 +39,8 @@ struct sim_referee_params {
     double ready_s;         /* s, READY's limit */
     double set_s;           /* s */
     double halftime_s;      /* s of the (simulated) break */
-    double fallen_limit_s;  /* s lying before removal */
+    double getup_start_s;   /* s a fallen robot may lie without getting up (2008: 5 s) */
+    double fallen_limit_s;  /* s down in all (failed get-ups included) before removal */
     double penalty_s;       /* s, removal penalty */
     double leave_margin;    /* m beyond the lines that counts as leaving */
     double packet_period_s; /* s between GameController packets (0.5: 2 Hz) */
@@ -49,7 +52,8 @@ struct sim_referee_robot {
     int number;             /* player number */
     int penalty;            /* SIM_PENALTY_*, 0 none */
     double penalty_left_s;
-    double lying_s;         /* s fallen without a break */
+    double lying_s;         /* s fallen and not getting up, without a break */
+    double down_s;          /* s fallen without a break, get-ups included */
     int removals_fallen, removals_leaving;
     int goals;              /* goals it scored (touched last) */
 };
@@ -75,7 +79,7 @@ struct sim_referee {
 };
 
 /* Writes the defaults: 10 min halves, READY 20 s, SET 2 s, removal after
- * 10 s lying, 30 s penalties, 0.3 m leaving margin, packets at 2 Hz. */
+ * 5 s lying without getting up or 25 s down, 30 s penalties, 0.3 m leaving margin, packets at 2 Hz. */
 void sim_referee_default_params(struct sim_referee_params *p);
 /* Sets up the referee for robots 0..n-1, robot r playing for team team[r]
  * with player number number[r]; home (team 0) is blue and kicks off first. */

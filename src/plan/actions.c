@@ -106,16 +106,31 @@ static int applies_pass(const struct cb_plan_params *p, const struct cb_plan_vie
     return own_ball_at_foot(p, v) && v->pass_to != 0 && mate_index(v, v->pass_to) >= 0;
 }
 
+/* A push can start: the ball seen just now, straight ahead within the
+ * approach distance (and a little), the robot facing the goal. */
+static int push_ready(const struct cb_plan_params *p, const struct cb_plan_view *v, float face_tol)
+{
+    float d = cb_vec2_norm(v->ball_rel);
+    return v->ball_own && v->ball_age_s < 0.5f && v->ball_rel.x > 0.0f &&
+           d < p->market.approach_dist + p->charge_reach &&
+           fabsf(atan2f(v->ball_rel.y, v->ball_rel.x)) < p->charge_bearing && facing(v, v->goal_opp, face_tol);
+}
+
 static int applies_dribble(const struct cb_plan_params *p, const struct cb_plan_view *v)
 {
-    /* The ball just ahead, roughly in line, the robot roughly facing the goal. */
-    return v->ball_own && v->ball_rel.x > 0.0f && v->ball_rel.x < p->near_ball &&
-           fabsf(v->ball_rel.y) < p->foot_offset + p->kick_width && facing(v, v->goal_opp, 1.5f * p->align_tol);
+    return v->charging || push_ready(p, v, p->align_tol);
+}
+
+/* The robot is behind the ball (the ball between it and the goal, roughly). */
+static int behind_ball(const struct cb_plan_view *v)
+{
+    struct cb_vec2 to_goal = cb_vec2_sub(v->goal_opp, v->ball), from_ball = cb_vec2_sub(me_xy(v), v->ball);
+    return cb_vec2_dot(from_ball, to_goal) < 0.0f;
 }
 
 static int applies_near_ball(const struct cb_plan_params *p, const struct cb_plan_view *v)
 {
-    return v->ball_known && cb_vec2_dist(me_xy(v), v->ball) < p->near_ball;
+    return v->ball_known && cb_vec2_dist(me_xy(v), v->ball) < p->near_ball && behind_ball(v);
 }
 
 static int applies_ball_known(const struct cb_plan_params *p, const struct cb_plan_view *v)
@@ -162,26 +177,44 @@ static void act_pass(const struct cb_plan_params *p, const struct cb_plan_view *
     }
 }
 
+/* The push: the ball is under the camera for its last half metre, so once
+ * lined up the robot walks on through it for charge_s, steering onto the
+ * ball (and a little towards the goal) only while it still sees it ahead. */
+static void push(const struct cb_plan_params *p, const struct cb_plan_view *v, struct cb_plan *pl,
+                 struct cb_motion_request *out, float face_tol)
+{
+    if (push_ready(p, v, face_tol)) {
+        if (!pl->charge_until)
+            pl->charges++;
+        pl->charge_until = v->now + cb_time_from_s(p->charge_s);
+    }
+    walk(out);
+    out->walk.vx = 1.0f;
+    if (v->ball_own && v->ball_age_s < 0.5f && v->ball_rel.x > 0.3f) {
+        float to_goal = cb_angle_diff(cb_vec2_angle(cb_vec2_sub(v->goal_opp, me_xy(v))), v->me.theta);
+        float on_ball = atan2f(v->ball_rel.y, v->ball_rel.x);
+        out->walk.vturn = clampf(p->turn_gain * (on_ball + 0.3f * to_goal), -0.3f, 0.3f);
+        cb_skills_track_ball(p, v->ball_rel, &out->head);
+    } else {
+        /* Look down ahead, where the pushed ball shows up again. */
+        cb_skills_track_ball(p, cb_vec2_make(0.6f, 0.0f), &out->head);
+    }
+}
+
 static void act_dribble(const struct cb_plan_params *p, const struct cb_plan_view *v, struct cb_plan *pl,
                         struct cb_motion_request *out)
 {
-    (void)pl;
-    walk(out);
-    float to_goal = cb_angle_diff(cb_vec2_angle(cb_vec2_sub(v->goal_opp, me_xy(v))), v->me.theta);
-    out->walk.vx = 1.0f;
-    out->walk.vy = clampf(4.0f * v->ball_rel.y, -0.5f, 0.5f);
-    /* Steer onto the ball, and with it towards the goal. */
-    float on_ball = atan2f(v->ball_rel.y, v->ball_rel.x);
-    out->walk.vturn = clampf(p->turn_gain * (on_ball + 0.5f * to_goal), -0.5f, 0.5f);
-    cb_skills_track_ball(p, v->ball_rel, &out->head);
+    push(p, v, pl, out, p->align_tol);
 }
 
-static void act_align(const struct cb_plan_params *p, const struct cb_plan_view *v, struct cb_plan *pl,
-                      struct cb_motion_request *out)
+/* Walks to pose with the ball as one more obstacle (never through it). */
+static void go_round_ball(const struct cb_plan_params *p, const struct cb_plan_view *v, struct cb_pose2d pose,
+                          struct cb_motion_request *out)
 {
-    (void)pl;
-    go(p, v, cb_actions_approach_pose(p, v->ball, v->goal_opp), out);
-    head_on_ball(p, v, out);
+    struct cb_plan_view w = *v;
+    if (w.n_obstacles < CB_MAX_TEAM)
+        w.obstacles[w.n_obstacles++] = v->ball;
+    go(p, &w, pose, out);
 }
 
 static void act_go_to_ball(const struct cb_plan_params *p, const struct cb_plan_view *v, struct cb_plan *pl,
@@ -191,15 +224,25 @@ static void act_go_to_ball(const struct cb_plan_params *p, const struct cb_plan_
     struct cb_pose2d target = cb_actions_approach_pose(p, v->ball, v->goal_opp);
     struct cb_vec2 to_goal = cb_vec2_sub(v->goal_opp, v->ball), from_ball = cb_vec2_sub(me_xy(v), v->ball);
     /* On the goal side of the ball the straight way pushes it home: first to
-     * a point beside the ball, on the robot's side of the ball-goal line. */
+     * a point beside the ball, on the robot's side of the ball-goal line, as
+     * far from it as the approach point (where the camera still sees it). */
     if (cb_vec2_dot(from_ball, to_goal) > 0.0f) {
         float n = cb_vec2_norm(to_goal);
         struct cb_vec2 u = n > 1e-6f ? cb_vec2_scale(to_goal, 1.0f / n) : cb_vec2_make(1.0f, 0.0f);
         float side = cb_vec2_cross(u, from_ball) >= 0.0f ? 1.0f : -1.0f;
-        struct cb_vec2 beside = cb_vec2_add(v->ball, cb_vec2_scale(cb_vec2_make(-u.y, u.x), side * p->avoid_radius));
+        float off = p->market.approach_dist > p->avoid_radius ? p->market.approach_dist : p->avoid_radius;
+        struct cb_vec2 beside = cb_vec2_add(v->ball, cb_vec2_scale(cb_vec2_make(-u.y, u.x), side * off));
         target = cb_pose2d_make(beside.x, beside.y, cb_vec2_angle(cb_vec2_sub(beside, me_xy(v))));
     }
-    go(p, v, target, out);
+    go_round_ball(p, v, target, out);
+    head_on_ball(p, v, out);
+}
+
+static void act_align(const struct cb_plan_params *p, const struct cb_plan_view *v, struct cb_plan *pl,
+                      struct cb_motion_request *out)
+{
+    (void)pl;
+    go_round_ball(p, v, cb_actions_approach_pose(p, v->ball, v->goal_opp), out);
     head_on_ball(p, v, out);
 }
 
@@ -285,8 +328,11 @@ static void act_guard(const struct cb_plan_params *p, const struct cb_plan_view 
 static void act_clear(const struct cb_plan_params *p, const struct cb_plan_view *v, struct cb_plan *pl,
                       struct cb_motion_request *out)
 {
-    if (own_ball_at_foot(p, v) && facing(v, v->goal_opp, 2.0f * p->align_tol))
-        strike(p, v, pl, out);
+    /* Any way forward will do: the goalkeeper pushes with twice the tolerance. */
+    if (v->charging || push_ready(p, v, 2.0f * p->align_tol))
+        push(p, v, pl, out, 2.0f * p->align_tol);
+    else if (cb_vec2_dist(me_xy(v), v->ball) < p->near_ball && behind_ball(v))
+        act_align(p, v, pl, out);
     else
         act_go_to_ball(p, v, pl, out);
 }
@@ -333,6 +379,8 @@ void cb_actions_act(int id, const struct cb_plan_params *p, const struct cb_plan
         return;
     if (id != CB_ACTION_SHOOT && id != CB_ACTION_PASS && id != CB_ACTION_CLEAR_BALL)
         pl->kick_since = 0;
+    if (id != CB_ACTION_DRIBBLE && id != CB_ACTION_CLEAR_BALL)
+        pl->charge_until = 0; /* another action took over: the push is off */
     actions[id].act(p, v, pl, out);
 }
 

@@ -13,7 +13,7 @@ void cb_market_default_params(struct cb_market_params *p)
         p->mu[i] = mu[i];
     p->walk_speed = 0.15f;
     p->turn_speed = 0.8f;
-    p->approach_dist = 0.15f;
+    p->approach_dist = 0.6f;
     p->clear_width = 0.25f;
     p->goalkeeper_number = 1;
 }

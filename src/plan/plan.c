@@ -42,6 +42,9 @@ static const struct cb_param_desc plan_params[] = {
     CB_PARAM_F(struct cb_plan_params, "actions", "foot_offset", foot_offset, 0.0, 0.3),
     CB_PARAM_F(struct cb_plan_params, "actions", "align_tol", align_tol, 0.01, 3.2),
     CB_PARAM_F(struct cb_plan_params, "actions", "near_ball", near_ball, 0.05, 3.0),
+    CB_PARAM_F(struct cb_plan_params, "actions", "charge_s", charge_s, 0.0, 10.0),
+    CB_PARAM_F(struct cb_plan_params, "actions", "charge_bearing", charge_bearing, 0.0, 1.5),
+    CB_PARAM_F(struct cb_plan_params, "actions", "charge_reach", charge_reach, 0.0, 2.0),
     CB_PARAM_F(struct cb_plan_params, "actions", "shoot_range", shoot_range, 0.0, 10.0),
     CB_PARAM_B(struct cb_plan_params, "actions", "use_kick", use_kick),
     CB_PARAM_F(struct cb_plan_params, "actions", "ball_timeout", ball_timeout, 0.0, 60.0),
@@ -90,7 +93,10 @@ void cb_plan_default_params(struct cb_plan_params *p)
     p->kick_width = 0.07f;
     p->foot_offset = 0.05f;
     p->align_tol = 0.3f;
-    p->near_ball = 0.45f;
+    p->near_ball = 1.0f;
+    p->charge_s = 3.0f;
+    p->charge_bearing = 0.25f;
+    p->charge_reach = 0.4f;
     p->shoot_range = 2.0f;
     p->use_kick = 0;
     p->ball_timeout = 3.0f;
@@ -179,6 +185,19 @@ void cb_plan_step(struct cb_plan *pl, const struct cb_plan_params *p, int number
     out->stamp = now;
     stand(p, out);
     cb_plan_view_build(p, number, now, game, world, pose, team, &v);
+    if (game->state != CB_GAME_PLAYING || game->penalized || status->fallen)
+        pl->charge_until = 0;
+    if (pl->charge_until && now >= pl->charge_until) {
+        /* The push is over; what the world model still says of the ball it
+         * lost under the camera is odometry on a ball that has moved: search. */
+        pl->charge_until = 0;
+        pl->ball_void_before = now;
+    }
+    v.charging = pl->charge_until != 0;
+    if (v.ball_own && world->ball.last_seen < pl->ball_void_before) {
+        v.ball_own = v.ball_known = 0;
+        v.ball_rel = cb_vec2_make(0.0f, 0.0f);
+    }
     if (v.ball_own && world->ball.frames_unseen <= 0) {
         /* A lost ball is searched for where it was last seen. */
         pl->search_dir = v.ball_rel.y >= 0.0f ? 1 : -1;

@@ -60,6 +60,7 @@ void cb_plan_view_build(const struct cb_plan_params *p, int number, cb_time_us n
     const struct cb_ball_estimate *b = &world->ball;
     if (b->known && b->last_seen && age_s(now, b->last_seen) <= p->ball_timeout) {
         v->ball_own = v->ball_known = 1;
+        v->ball_age_s = age_s(now, b->last_seen);
         v->ball_rel = cb_vec2_polar(b->dist, b->bearing);
         v->ball = cb_pose2d_transform(v->me, v->ball_rel);
     } else if (team_ball(p, number, team, &v->ball)) {

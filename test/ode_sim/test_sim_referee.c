@@ -141,8 +141,8 @@ static void test_a_robot_lying_too_long_is_removed_for_30_s(void **state)
     (void)state;
     to_playing();
     world.robots[1].fallen = 1;
-    run(10.0);
-    assert_int_equal(ref.robots[1].penalty, 0); /* 10 s allowed */
+    run(5.0);
+    assert_int_equal(ref.robots[1].penalty, 0); /* 2008: 5 s to start getting up */
     run(0.05);
     assert_int_equal(ref.robots[1].penalty, SIM_PENALTY_PICKUP);
     double t[3];
@@ -158,6 +158,28 @@ static void test_a_robot_lying_too_long_is_removed_for_30_s(void **state)
     sim_robot_torso_pose(&world, 1, t);
     assert_near(t[1], 2.0, 0.05); /* back on the side line */
     assert_true(t[0] > 0.0);      /* of its own half */
+    teardown(NULL);
+}
+
+/* A robot that is getting up (its key-frame get-up running) is not lying
+ * idle: it may take its time, up to fallen_limit_s (25 s) down in all. */
+static void test_a_robot_getting_up_is_left_until_the_limit(void **state)
+{
+    (void)state;
+    to_playing();
+    world.robots[1].fallen = 1;
+    run(4.0);
+    struct cb_motion *mo = &world.robots[1].player.motion;
+    int engine = mo->engine, special = mo->special;
+    mo->engine = CB_ENGINE_KEYFRAME;
+    mo->special = CB_SPECIAL_GETUP_BACK;
+    run(20.0); /* 24 s down, getting up since 4 s */
+    assert_int_equal(ref.robots[1].penalty, 0);
+    run(1.05);
+    assert_int_equal(ref.robots[1].penalty, SIM_PENALTY_PICKUP);
+    mo->engine = engine;
+    mo->special = special;
+    world.robots[1].fallen = 0;
     teardown(NULL);
 }
 
@@ -219,6 +241,7 @@ int main(void)
         cmocka_unit_test(test_ball_over_the_goal_line_beside_the_posts_is_out),
         cmocka_unit_test(test_throw_in_goes_towards_the_goal_of_the_last_toucher),
         cmocka_unit_test(test_a_robot_lying_too_long_is_removed_for_30_s),
+        cmocka_unit_test(test_a_robot_getting_up_is_left_until_the_limit),
         cmocka_unit_test(test_leaving_the_field_is_penalised),
         cmocka_unit_test(test_half_time_swaps_sides_and_colours),
         cmocka_unit_test(test_packets_at_2_hz_parse_with_the_core),

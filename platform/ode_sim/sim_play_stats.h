@@ -1,0 +1,58 @@
+/* What happens in a match, measured from the simulator's truth (never seen
+ * by the robots): why goals are scored or not.
+ *
+ *   per robot: reaches (times it comes within reach_dist of the ball after
+ *   being farther than twice that), touches (the ball's velocity jumps by
+ *   more than touch_dv in one cycle with this robot the nearest within
+ *   touch_range), touches_fwd (the ball then moves within 60 deg of the
+ *   goal the robot attacks), push_m (the ball's gain towards that goal over
+ *   the touch_window_s after its touches), kick requests (new
+ *   CB_MOTION_KICK), and the seconds spent fallen, removed (penalized),
+ *   lost (localization error above lost_dist while in play) and near the
+ *   ball (within reach_dist);
+ *   the ball: seconds in play in each team's half (home = the half the home
+ *   team defends) and standing still (slower than still_speed).
+ *
+ * One call a cycle; a few hypot()s per robot. */
+#ifndef CB_SIM_PLAY_STATS_H
+#define CB_SIM_PLAY_STATS_H
+
+#include <stdio.h>
+
+#include "sim.h"
+#include "sim_referee.h"
+
+struct sim_play_robot {
+    int reaches, touches, touches_fwd, kicks;
+    double push_m;                  /* m the ball gained towards the attacked goal after its touches */
+    double near_s, fallen_s, removed_s, lost_s, play_s; /* s; play_s: in PLAYING, not removed */
+    int was_near, was_kick;
+};
+
+struct sim_play_stats {
+    double reach_dist;              /* m, torso to ball */
+    double touch_range;             /* m */
+    double touch_dv;                /* m/s */
+    double touch_window_s;          /* s */
+    double lost_dist;               /* m */
+    double still_speed;             /* m/s */
+    struct sim_play_robot robot[CB_MAX_ROBOTS];
+    double ball_home_half_s, ball_away_half_s, ball_still_s; /* s in PLAYING */
+    double last_vel[2];             /* m/s, the ball's velocity a cycle ago */
+    int push_robot;                 /* robot whose touch is being followed, -1 none */
+    double push_from, push_left_s;  /* ball x (attacking +1) at the touch; s left to follow */
+    double push_sign;               /* +1 / -1: world x direction the pusher attacks */
+};
+
+/* Resets s with the default thresholds (reach 0.3 m, touch within 0.35 m
+ * and 0.15 m/s, 2 s window, lost beyond 0.5 m, still below 0.02 m/s). */
+void sim_play_stats_init(struct sim_play_stats *s);
+/* One cycle of dt s: the ball and the robots of w under referee ref; team[r]
+ * is robot r's team (0 home), loc_err[r] its localization error now (m, <0
+ * unknown), kick[r] 1 when its motion request is a kick. */
+void sim_play_stats_step(struct sim_play_stats *s, const struct sim_world *w, const struct sim_referee *ref,
+                         const int *team, const double *loc_err, const int *kick, double dt);
+/* Writes a "play:" line (the ball) and one "play_robot:" line per robot. */
+void sim_play_stats_print(FILE *f, const struct sim_play_stats *s, int n_robots, const int *team, const int *number);
+
+#endif
