@@ -71,6 +71,7 @@ struct cb_plan_params {
     int behaviour;         /* enum cb_plan_behaviour */
     struct cb_market_params market;
     float role_hysteresis; /* s of cost taken off this robot's broadcast C_ES while it is the attacker */
+    int keeper_min;        /* robots in play (heard, not penalized, itself included) a goalkeeper needs; fewer: it plays the field */
     /* The role factory's recipes: chain[kind] is the ordered action list of
      * role kind (enum cb_action_id, CB_ACTION_NONE ends it early). */
     int chain[CB_PLAN_ROLE_KIND_NUM][CB_PLAN_MAX_CHAIN];

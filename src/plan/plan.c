@@ -32,6 +32,7 @@ static const struct cb_param_desc plan_params[] = {
     CB_PARAM_F(struct cb_plan_params, "market", "clear_width", market.clear_width, 0.01, 2.0),
     CB_PARAM_I(struct cb_plan_params, "market", "goalkeeper", market.goalkeeper_number, 0, CB_MAX_TEAM),
     CB_PARAM_F(struct cb_plan_params, "market", "role_hysteresis", role_hysteresis, 0.0, 100.0),
+    CB_PARAM_I(struct cb_plan_params, "market", "keeper_min", keeper_min, 0, CB_MAX_TEAM),
     CHAIN("goalkeeper", CB_PLAN_ROLE_GOALKEEPER),
     CHAIN("attacker", CB_PLAN_ROLE_ATTACKER),
     CHAIN("defender", CB_PLAN_ROLE_DEFENDER),
@@ -88,6 +89,7 @@ void cb_plan_default_params(struct cb_plan_params *p)
     p->behaviour = CB_PLAN_MARKET;
     cb_market_default_params(&p->market);
     p->role_hysteresis = 2.0f;
+    p->keeper_min = 3;
     memcpy(p->chain, default_chains, sizeof p->chain);
     p->kick_dist = 0.25f;
     p->kick_width = 0.07f;
@@ -103,12 +105,12 @@ void cb_plan_default_params(struct cb_plan_params *p)
     p->team_ball_timeout = 2.0f;
     p->team_ball_near = 1.0f;
     p->support_dist = 1.0f;
-    p->block_frac = 0.4f;
+    p->block_frac = 0.65f;
     p->own_half_margin = 0.3f;
     p->search_turn = 0.6f;
     p->blind_dist = 0.5f;
     p->back_off_s = 2.0f;
-    p->search_period = 10.0f;
+    p->search_period = 5.0f;
     p->avoid_radius = 0.35f;
     p->turn_gain = 1.5f;
     p->max_vx = 1.0f;

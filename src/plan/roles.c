@@ -62,7 +62,8 @@ int cb_roles_assign(const struct cb_plan_params *p, const struct cb_plan_view *v
                     float my_es, float my_defender, int fallen, struct cb_market_assignment *out)
 {
     struct cb_market_robot robots[CB_MAX_TEAM];
-    int n = 0;
+    struct cb_market_params mp = p->market;
+    int n = 0, in_play = 1;
     robots[n].number = v->number;
     robots[n].available = !fallen;
     robots[n].pose = v->me;
@@ -78,9 +79,14 @@ int cb_roles_assign(const struct cb_plan_params *p, const struct cb_plan_view *v
         robots[n].pose = m->last.pose;
         robots[n].cost_es = m->last.cost_es;
         robots[n].cost_defender = m->last.cost_defender;
+        in_play += !m->last.penalized;
         n++;
     }
-    cb_market_assign(&p->market, robots, n, out);
+    /* Two robots are better off both in the field: the one that does not
+     * attack defends, and takes over the attack when it is nearer. */
+    if (in_play < p->keeper_min)
+        mp.goalkeeper_number = 0;
+    cb_market_assign(&mp, robots, n, out);
     if (v->number < 1 || v->number > CB_MAX_TEAM)
         return CB_ROLE_NONE;
     int role = out->role[v->number - 1];
@@ -95,6 +101,11 @@ int cb_roles_shoot_or_pass(const struct cb_plan_params *p, const struct cb_plan_
         return 0;
     for (int i = 0; i < v->n_mates; i++) {
         if (v->mate_number[i] == p->market.goalkeeper_number || v->mate_cost_es[i] >= NO_BID)
+            continue;
+        /* Only a teammate nearer the opponent goal than the ball bids: a
+         * pass back towards the own goal is no pass. */
+        struct cb_vec2 mate = cb_vec2_make(v->mate_pose[i].x, v->mate_pose[i].y);
+        if (cb_vec2_dist(mate, v->goal_opp) >= cb_vec2_dist(v->ball, v->goal_opp))
             continue;
         bids[n] = cb_market_cost_bidder(&p->market, v->me, v->mate_pose[i], v->mate_cost_es[i], v->obstacles,
                                         v->n_obstacles);

@@ -15,9 +15,9 @@ static void test_approach_pose_is_behind_the_ball_facing_the_target(void **state
 {
     (void)state;
     struct cb_plan_params p = fixture_params();
-    /* Ball (1, 1), target (3, 1): 0.15 m behind = (0.85, 1), heading 0. */
+    /* Ball (1, 1), target (3, 1): approach_dist 0.6 m behind = (0.4, 1), heading 0. */
     struct cb_pose2d a = cb_actions_approach_pose(&p, cb_vec2_make(1, 1), cb_vec2_make(3, 1));
-    assert_near(a.x, 0.85, 1e-5);
+    assert_near(a.x, 0.4, 1e-5);
     assert_near(a.y, 1.0, 1e-5);
     assert_near(a.theta, 0.0, 1e-6);
 }
@@ -107,20 +107,52 @@ static void test_pass_goes_behind_the_ball_on_the_mate_line_then_strikes(void **
     assert_near(out.walk.vx, 1.0, 1e-6);
 }
 
-static void test_dribble_walks_forward_steering_to_the_goal(void **state)
+static void test_dribble_starts_a_push_steering_onto_the_ball_and_the_goal(void **state)
 {
     (void)state;
     struct cb_plan_params p = fixture_params();
     struct cb_plan pl = fresh_plan(&p);
-    /* At (-1, 0.5) facing 0, the ball straight ahead; the goal (3, 0) is
-     * 0.124 rad to the right: half of it, times turn_gain. */
-    struct cb_plan_view v = fixture_view(2, cb_pose2d_make(-1.0f, 0.5f, 0), cb_vec2_make(-0.7f, 0.5f));
+    /* At (-1, 0.5) facing 0, the ball 0.5 m straight ahead, just seen; the
+     * goal (3, 0) is atan2(-0.5, 4) to the right: 0.3 of it, times turn_gain. */
+    struct cb_plan_view v = fixture_view(2, cb_pose2d_make(-1.0f, 0.5f, 0), cb_vec2_make(-0.5f, 0.5f));
+    v.now = 1000000;
     assert_true(cb_actions_applies(CB_ACTION_DRIBBLE, &p, &v));
     struct cb_motion_request out;
     cb_actions_act(CB_ACTION_DRIBBLE, &p, &v, &pl, &out);
     assert_int_equal(out.type, CB_MOTION_WALK);
     assert_near(out.walk.vx, 1.0, 1e-6);
-    assert_near(out.walk.vturn, 1.5 * 0.5 * atan2(-0.5, 4.0), 1e-4);
+    assert_near(out.walk.vturn, 1.5 * 0.3 * atan2(-0.5, 4.0), 1e-4);
+    assert_true(pl.charge_until == 1000000 + 3000000); /* charge_s 3 s */
+    assert_int_equal(pl.charges, 1);
+}
+
+static void test_dribble_does_not_start_off_line_or_with_an_old_sighting(void **state)
+{
+    (void)state;
+    struct cb_plan_params p = fixture_params();
+    struct cb_plan_view v = fixture_view(2, cb_pose2d_make(-1.0f, 0.5f, 0), cb_vec2_make(-0.5f, 0.7f));
+    assert_false(cb_actions_applies(CB_ACTION_DRIBBLE, &p, &v)); /* 0.38 rad off the heading */
+    v = fixture_view(2, cb_pose2d_make(-1.0f, 0.5f, 0), cb_vec2_make(-0.5f, 0.5f));
+    v.ball_age_s = 0.6f;
+    assert_false(cb_actions_applies(CB_ACTION_DRIBBLE, &p, &v));
+}
+
+static void test_a_push_walks_on_straight_once_the_ball_is_under_the_camera(void **state)
+{
+    (void)state;
+    struct cb_plan_params p = fixture_params();
+    struct cb_plan pl = fresh_plan(&p);
+    /* The ball 0.2 m ahead (only odometry since it went out of view). */
+    struct cb_plan_view v = fixture_view(2, cb_pose2d_make(-1.0f, 0.5f, 0), cb_vec2_make(-0.8f, 0.55f));
+    v.ball_age_s = 1.0f;
+    v.charging = 1;
+    assert_true(cb_actions_applies(CB_ACTION_DRIBBLE, &p, &v));
+    struct cb_motion_request out;
+    cb_actions_act(CB_ACTION_DRIBBLE, &p, &v, &pl, &out);
+    assert_near(out.walk.vx, 1.0, 1e-6);
+    assert_near(out.walk.vturn, 0.0, 1e-6);
+    assert_int_equal(out.head.mode, CB_HEAD_LOOK_AT);
+    assert_near(out.head.target.x, 0.6, 1e-6); /* down ahead, where the ball shows up again */
 }
 
 static void test_go_to_ball_walks_round_a_ball_between_it_and_the_approach(void **state)
@@ -143,10 +175,10 @@ static void test_block_stands_on_the_own_goal_ball_segment(void **state)
     (void)state;
     struct cb_plan_params p = fixture_params();
     struct cb_plan pl = fresh_plan(&p);
-    /* Ball (0, 1), own goal (-3, 0): the block point is 0.4 of the way, (-1.8, 0.4),
-     * facing the ball. A robot already there stands. */
-    struct cb_vec2 at = cb_vec2_make(-1.8f, 0.4f);
-    float face = atan2f(0.6f, 1.8f);
+    /* Ball (0, 1), own goal (-3, 0): the block point is 0.65 of the way,
+     * (-1.05, 0.65), facing the ball. A robot already there stands. */
+    struct cb_vec2 at = cb_vec2_make(-1.05f, 0.65f);
+    float face = atan2f(0.35f, 1.05f);
     struct cb_plan_view v = fixture_view(3, cb_pose2d_make(at.x, at.y, face), cb_vec2_make(0, 1));
     struct cb_motion_request out;
     cb_actions_act(CB_ACTION_BLOCK, &p, &v, &pl, &out);
@@ -255,7 +287,9 @@ int main(void)
         cmocka_unit_test(test_shoot_kicks_with_the_foot_on_the_ball_side_when_kicks_are_on),
         cmocka_unit_test(test_shoot_without_kicks_walks_through_the_ball),
         cmocka_unit_test(test_pass_goes_behind_the_ball_on_the_mate_line_then_strikes),
-        cmocka_unit_test(test_dribble_walks_forward_steering_to_the_goal),
+        cmocka_unit_test(test_dribble_starts_a_push_steering_onto_the_ball_and_the_goal),
+        cmocka_unit_test(test_dribble_does_not_start_off_line_or_with_an_old_sighting),
+        cmocka_unit_test(test_a_push_walks_on_straight_once_the_ball_is_under_the_camera),
         cmocka_unit_test(test_go_to_ball_walks_round_a_ball_between_it_and_the_approach),
         cmocka_unit_test(test_block_stands_on_the_own_goal_ball_segment),
         cmocka_unit_test(test_return_to_own_half_applies_beyond_the_margin),

@@ -17,6 +17,7 @@ static void test_cost_es_by_hand(void **state)
 {
     (void)state;
     struct cb_market_params p = params();
+    p.approach_dist = 0.15f; /* the hand values below */
     /* Ball at (1, 0), goal at (3, 0): the approach point is (0.85, 0), facing 0 rad.
      * A robot at (0.85, -1.5) facing +y walks 1.5 m (10 s at 0.15 m/s) and turns
      * pi/2 (1.9635 s at 0.8 rad/s); nothing blocks the goal. */
@@ -29,6 +30,7 @@ static void test_blocked_goal_costs_more(void **state)
 {
     (void)state;
     struct cb_market_params p = params();
+    p.approach_dist = 0.15f; /* the robot below stands on the approach point */
     struct cb_pose2d robot = cb_pose2d_make(0.85f, 0.0f, 0.0f);
     struct cb_vec2 blocker = cb_vec2_make(2.0f, 0.0f); /* on the ball-goal line: clearance term 1 */
     float free_cost = cb_market_cost_es(&p, robot, cb_vec2_make(1, 0), cb_vec2_make(3, 0), NULL, 0);

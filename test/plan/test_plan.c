@@ -115,6 +115,7 @@ static void test_player_one_keeps_goal_in_the_market(void **state)
     (void)state;
     struct cycle c;
     cycle_init(&c, CB_GAME_PLAYING);
+    c.p.keeper_min = 1; /* a goalkeeper even alone (the default wants three in play) */
     see_ball(&c, 1.0f, 0.0f, 1000);
     run(&c, 1, 1000);
     assert_int_equal(c.team.my_role, CB_ROLE_GOALKEEPER);
@@ -153,7 +154,8 @@ static void test_role_switches_are_counted(void **state)
 /* Two field players (2 near the ball, 3 farther back) and a spotter 4 that
  * only reports the ball, exchanging messages every 33 ms through cb_player;
  * player 2 goes silent at 3 s: player 3 must be the attacker once 2 is
- * dropped, p.teammate_timeout (2 s) later. */
+ * dropped, p.teammate_timeout (1.9 s) later, and within 2 s of 2's last
+ * message (the issue's takeover figure). */
 static void test_a_silent_attackers_role_is_taken_over_after_the_timeout(void **state)
 {
     (void)state;
@@ -206,7 +208,7 @@ static void test_a_silent_attackers_role_is_taken_over_after_the_timeout(void **
     assert_true(taken > 0);
     double after = (double)(taken - last_sent) * 1e-6; /* since the last message heard */
     print_message("takeover %.4f s after the last message\n", after);
-    assert_true(after > 2.0 && after <= 2.0 + 0.034);
+    assert_true(after > cfg.player.teammate_timeout_s && after <= 2.0);
     free(pl);
 }
 

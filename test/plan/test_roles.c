@@ -56,6 +56,7 @@ static void test_costs_are_the_market_equations_with_hysteresis(void **state)
 {
     (void)state;
     struct cb_plan_params p = fixture_params();
+    p.market.approach_dist = 0.15f; /* test_market's hand value */
     /* Ball (1, 0), goal (3, 0): approach (0.85, 0); a robot at (0.85, -1.5)
      * facing +y: C_ES = 1.5 / 0.15 + (pi/2) / 0.8 (test_market's hand value). */
     struct cb_plan_view v = fixture_view(2, cb_pose2d_make(0.85f, -1.5f, CB_PI / 2), cb_vec2_make(1, 0));
@@ -116,11 +117,31 @@ static void test_a_silent_teammate_is_not_in_the_market(void **state)
     struct cb_plan_params p = fixture_params();
     float es[3] = {5.0f, 7.0f, 3.0f}, def[3] = {1.0f, 2.0f, 6.0f};
     struct cb_team t;
+    p.keeper_min = 0; /* player 1 keeps goal however few are left */
     team_with(&t, 3, 2, es, def);
     t.mates[2].active = 0; /* player 3, the attacker, dropped out */
     struct cb_plan_view v = fixture_view(2, cb_pose2d_make(0, 0, 0), cb_vec2_make(1, 0));
     struct cb_market_assignment a;
     assert_int_equal(cb_roles_assign(&p, &v, &t, es[1], def[1], 0, &a), CB_ROLE_ATTACKER);
+}
+
+/* Fewer robots in play than keeper_min (3): player 1 leaves its goal and
+ * bids like the others; with three it keeps goal. */
+static void test_two_robots_both_play_the_field(void **state)
+{
+    (void)state;
+    struct cb_plan_params p = fixture_params();
+    float es[3] = {5.0f, 7.0f, 3.0f}, def[3] = {1.0f, 2.0f, 6.0f};
+    struct cb_team t;
+    team_with(&t, 3, 2, es, def);
+    struct cb_plan_view v = fixture_view(2, cb_pose2d_make(0, 0, 0), cb_vec2_make(1, 0));
+    struct cb_market_assignment a;
+    cb_roles_assign(&p, &v, &t, es[1], def[1], 0, &a);
+    assert_int_equal(a.role[0], CB_ROLE_GOALKEEPER); /* three in play */
+    t.mates[2].active = 0;
+    cb_roles_assign(&p, &v, &t, es[1], def[1], 0, &a);
+    assert_int_equal(a.attacker, 1);                 /* C_ES 5 < 7 */
+    assert_int_equal(a.role[1], CB_ROLE_DEFENDER);
 }
 
 static void test_a_fallen_robot_gives_its_role_up(void **state)
@@ -165,6 +186,7 @@ int main(void)
         cmocka_unit_test(test_no_ball_means_no_bid),
         cmocka_unit_test(test_every_robot_computes_the_same_assignment),
         cmocka_unit_test(test_a_silent_teammate_is_not_in_the_market),
+        cmocka_unit_test(test_two_robots_both_play_the_field),
         cmocka_unit_test(test_a_fallen_robot_gives_its_role_up),
         cmocka_unit_test(test_shoot_or_pass_follows_the_report_rule),
     };
