@@ -87,6 +87,7 @@ struct cb_plan_params {
     float shoot_range;     /* m from the opponent goal centre inside which the attacker shoots (else dribbles) */
     int use_kick;          /* 0: never kick, dribble and push instead */
     float ball_timeout;    /* s: own ball estimate older than this is not used */
+    int goal_seen_frames;  /* camera frames: both opponent posts seen within this put the goal where they are; 0 never */
     float team_ball_timeout; /* s: a teammate's ball older than this is not used */
     float team_ball_near;  /* m: a teammate's ball closer to me than this is searched for, not walked to */
     float support_dist;    /* m: the supporter's distance behind and beside the ball */

@@ -35,7 +35,8 @@ struct cb_plan_view {
     int ball_own;                /* the ball comes from this robot's own world model */
     float ball_age_s;            /* s since the own world model last saw the ball (ball_own) */
     int charging;                /* a push (cb_plan.charge_until) is under way */
-    struct cb_vec2 goal_opp;     /* m, centre of the goal attacked */
+    struct cb_vec2 goal_opp;     /* m, centre of the goal attacked (where its posts were just seen, when they were) */
+    int goal_seen;               /* goal_opp comes from both its posts seen within goal_seen_frames */
     struct cb_vec2 goal_own;     /* m, centre of the goal defended */
     /* Teammates heard (active, not penalized); obstacles = their positions. */
     int n_mates;

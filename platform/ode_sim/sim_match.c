@@ -474,6 +474,7 @@ static void finish(struct match *m, struct sim_match_result *res)
         o->falls = w->robots[r].falls;
         o->role_switches = pl->plan.role_switches;
         o->removals = m->ref.robots[r].removals_fallen + m->ref.robots[r].removals_leaving;
+        o->removals_leaving = m->ref.robots[r].removals_leaving;
         o->loc_err_med = hist_median(m->err_hist[r], ERR_BINS);
         o->msgs_received = pl->robot.team.messages_received;
         o->msgs_dropped = pl->robot.team.messages_dropped;
@@ -628,10 +629,11 @@ void sim_match_print(FILE *f, const char *scenario, const struct sim_match_args 
         const struct sim_match_robot *o = &res->robot[r];
         fprintf(f,
                 "robot: team=%s number=%d goals=%d falls=%d loc_err_med=%.3f role_switches=%d msgs_sent=%llu "
-                "msgs_received=%llu msgs_dropped=%llu removals=%d stuck=%d gc_received=%u gc_ignored=%u\n",
+                "msgs_received=%llu msgs_dropped=%llu removals=%d removals_leaving=%d stuck=%d gc_received=%u gc_ignored=%u\n",
                 o->team ? "away" : "home", o->number, o->goals, o->falls, o->loc_err_med, o->role_switches,
                 (unsigned long long)o->msgs_sent, (unsigned long long)o->msgs_received,
-                (unsigned long long)o->msgs_dropped, o->removals, o->stuck, o->gc_received, o->gc_ignored);
+                (unsigned long long)o->msgs_dropped, o->removals, o->removals_leaving, o->stuck, o->gc_received,
+                o->gc_ignored);
     }
     int team[CB_MAX_ROBOTS], number[CB_MAX_ROBOTS];
     for (int r = 0; r < res->robots; r++) {

@@ -37,6 +37,7 @@ struct sim_match_robot {
     int team;                  /* 0 home, 1 away */
     int number;
     int goals, falls, role_switches, removals, stuck;
+    int removals_leaving;      /* of removals: for leaving the field (the rest: fallen, not getting up) */
     double loc_err_med;        /* m, median |estimate - truth| while in play */
     uint64_t msgs_sent, msgs_received, msgs_dropped;
     uint32_t gc_received, gc_ignored;

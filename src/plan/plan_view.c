@@ -44,6 +44,29 @@ static void mates(int number, const struct cb_team *team, struct cb_plan_view *v
     }
 }
 
+/* The opponent goal's centre in the robot frame from both its posts in the
+ * world model, each seen within p->goal_seen_frames; returns 0 when not. */
+static int seen_goal(const struct cb_plan_params *p, const struct cb_game *game, const struct cb_world *world,
+                     struct cb_vec2 *rel)
+{
+    int yellow = game->team_color == CB_TEAM_BLUE; /* 2008: blue attacks the yellow goal */
+    int left = yellow ? CB_OBJ_POST_YELLOW_LEFT : CB_OBJ_POST_BLUE_LEFT;
+    int right = yellow ? CB_OBJ_POST_YELLOW_RIGHT : CB_OBJ_POST_BLUE_RIGHT;
+    int found = 0;
+    struct cb_vec2 sum = cb_vec2_make(0.0f, 0.0f);
+    for (int i = 0; i < world->n_objects; i++) {
+        const struct cb_object_estimate *o = &world->objects[i];
+        if (!o->known || o->frames_unseen > p->goal_seen_frames || (o->kind != left && o->kind != right))
+            continue;
+        sum = cb_vec2_add(sum, cb_vec2_polar(o->dist, o->bearing));
+        found |= o->kind == left ? 1 : 2;
+    }
+    if (found != 3)
+        return 0;
+    *rel = cb_vec2_scale(sum, 0.5f);
+    return 1;
+}
+
 void cb_plan_view_build(const struct cb_plan_params *p, int number, cb_time_us now, const struct cb_game *game,
                         const struct cb_world *world, const struct cb_pose_estimate *pose,
                         const struct cb_team *team, struct cb_plan_view *v)
@@ -57,6 +80,13 @@ void cb_plan_view_build(const struct cb_plan_params *p, int number, cb_time_us n
     v->goal_opp = cb_vec2_make(0.5f * f->length, 0.0f);
     v->goal_own = cb_vec2_make(-0.5f * f->length, 0.0f);
     v->our_kickoff = game->our_kickoff;
+    struct cb_vec2 goal_rel;
+    if (p->goal_seen_frames > 0 && seen_goal(p, game, world, &goal_rel)) {
+        /* The goal where the robot sees it: its heading may be off, what it
+         * saw a moment ago is not, and lining up needs only the direction. */
+        v->goal_opp = cb_pose2d_transform(v->me, goal_rel);
+        v->goal_seen = 1;
+    }
     const struct cb_ball_estimate *b = &world->ball;
     if (b->known && b->last_seen && age_s(now, b->last_seen) <= p->ball_timeout) {
         v->ball_own = v->ball_known = 1;

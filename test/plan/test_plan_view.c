@@ -122,12 +122,46 @@ static void test_goals_are_in_the_team_frame(void **state)
     assert_near(v.goal_own.x, -3.0, 1e-6);
 }
 
+/* Both posts of the attacked goal (yellow for the blue team) seen just now
+ * put the goal where they are: the robot at (-1, 0) facing +y sees them at
+ * (2, -0.7) and (2, 0.7) in its frame, so the goal centre is 2 m ahead of
+ * it, (-1, 2), whatever the field's goal says. One post is not enough. */
+static void test_the_goal_is_where_both_its_posts_were_just_seen(void **state)
+{
+    (void)state;
+    struct cb_plan_params p = fixture_params();
+    struct inputs in;
+    inputs_init(&in);
+    in.game.team_color = CB_TEAM_BLUE;
+    const int kinds[2] = {CB_OBJ_POST_YELLOW_LEFT, CB_OBJ_POST_YELLOW_RIGHT};
+    const float y[2] = {0.7f, -0.7f};
+    for (int i = 0; i < 2; i++) {
+        struct cb_object_estimate *o = &in.world.objects[i];
+        o->kind = kinds[i];
+        o->known = 1;
+        o->dist = hypotf(2.0f, y[i]);
+        o->bearing = atan2f(y[i], 2.0f);
+        o->frames_unseen = 3;
+    }
+    in.world.n_objects = 2;
+    struct cb_plan_view v;
+    cb_plan_view_build(&p, 2, 1000000, &in.game, &in.world, &in.pose, &in.team, &v);
+    assert_true(v.goal_seen);
+    assert_near(v.goal_opp.x, -1.0, 1e-4);
+    assert_near(v.goal_opp.y, 2.0, 1e-4);
+    in.world.objects[1].frames_unseen = p.goal_seen_frames + 1; /* the right post seen too long ago */
+    cb_plan_view_build(&p, 2, 1000000, &in.game, &in.world, &in.pose, &in.team, &v);
+    assert_false(v.goal_seen);
+    assert_near(v.goal_opp.x, 0.5f * cb_field_2008.length, 1e-5);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_own_ball_is_put_in_the_field_frame),
         cmocka_unit_test(test_teammate_ball_when_the_own_one_is_old),
         cmocka_unit_test(test_teammate_ball_close_by_is_searched_for),
+        cmocka_unit_test(test_the_goal_is_where_both_its_posts_were_just_seen),
         cmocka_unit_test(test_no_ball_anywhere),
         cmocka_unit_test(test_fallen_teammates_are_obstacles_but_not_mates),
         cmocka_unit_test(test_goals_are_in_the_team_frame),
