@@ -92,7 +92,9 @@ void cb_actions_act(int id, const struct cb_plan_params *p, const struct cb_plan
  * Returns its id, or CB_ACTION_NONE (out: stand, head scanning) when none does. */
 int cb_actions_run_chain(const int *chain, int n, const struct cb_plan_params *p, const struct cb_plan_view *v,
                          struct cb_plan *pl, struct cb_motion_request *out);
-/* The pose behind the ball on the line from the ball to target, facing target. */
+/* The pose approach_dist behind the ball on the line from the ball to
+ * target, facing target; kept at most 0.1 m beyond the field lines (a ball
+ * on the line is approached from the field). */
 struct cb_pose2d cb_actions_approach_pose(const struct cb_plan_params *p, struct cb_vec2 ball, struct cb_vec2 target);
 /* Whether the ball at ball_rel (robot frame) is in front of a foot, close
  * enough to kick or push; *leg gets the cb_foot on the ball's side. */

@@ -45,10 +45,20 @@ static void go(const struct cb_plan_params *p, const struct cb_plan_view *v, str
         walk(out);
 }
 
+/* A point kept on the field: at most FIELD_MARGIN beyond the lines (the
+ * referee penalises a robot 0.3 m beyond them for leaving the field). */
+#define FIELD_MARGIN 0.1f
+static struct cb_vec2 on_field(struct cb_vec2 at)
+{
+    const struct cb_field *f = &cb_field_2008;
+    float hx = 0.5f * f->length + FIELD_MARGIN, hy = 0.5f * f->width + FIELD_MARGIN;
+    return cb_vec2_make(clampf(at.x, -hx, hx), clampf(at.y, -hy, hy));
+}
+
 struct cb_pose2d cb_actions_approach_pose(const struct cb_plan_params *p, struct cb_vec2 ball, struct cb_vec2 target)
 {
     float heading = cb_vec2_angle(cb_vec2_sub(target, ball));
-    struct cb_vec2 at = cb_vec2_sub(ball, cb_vec2_polar(p->market.approach_dist, heading));
+    struct cb_vec2 at = on_field(cb_vec2_sub(ball, cb_vec2_polar(p->market.approach_dist, heading)));
     return cb_pose2d_make(at.x, at.y, heading);
 }
 
@@ -231,7 +241,7 @@ static void act_go_to_ball(const struct cb_plan_params *p, const struct cb_plan_
         struct cb_vec2 u = n > 1e-6f ? cb_vec2_scale(to_goal, 1.0f / n) : cb_vec2_make(1.0f, 0.0f);
         float side = cb_vec2_cross(u, from_ball) >= 0.0f ? 1.0f : -1.0f;
         float off = p->market.approach_dist > p->avoid_radius ? p->market.approach_dist : p->avoid_radius;
-        struct cb_vec2 beside = cb_vec2_add(v->ball, cb_vec2_scale(cb_vec2_make(-u.y, u.x), side * off));
+        struct cb_vec2 beside = on_field(cb_vec2_add(v->ball, cb_vec2_scale(cb_vec2_make(-u.y, u.x), side * off)));
         target = cb_pose2d_make(beside.x, beside.y, cb_vec2_angle(cb_vec2_sub(beside, me_xy(v))));
     }
     go_round_ball(p, v, target, out);

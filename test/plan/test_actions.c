@@ -22,6 +22,17 @@ static void test_approach_pose_is_behind_the_ball_facing_the_target(void **state
     assert_near(a.theta, 0.0, 1e-6);
 }
 
+static void test_approach_pose_stays_on_the_field(void **state)
+{
+    (void)state;
+    struct cb_plan_params p = fixture_params();
+    /* Ball (-2.9, -1.95) near the own corner, target the goal (3, 0): 0.6 m
+     * behind, (-3.47, -2.13), is beyond both lines: held at (-3.1, -2.1). */
+    struct cb_pose2d a = cb_actions_approach_pose(&p, cb_vec2_make(-2.9f, -1.95f), cb_vec2_make(3, 0));
+    assert_near(a.x, -0.5 * cb_field_2008.length - 0.1, 1e-5);
+    assert_near(a.y, -0.5 * cb_field_2008.width - 0.1, 1e-5);
+}
+
 static void test_ball_at_foot_and_the_leg_on_its_side(void **state)
 {
     (void)state;
@@ -281,6 +292,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_approach_pose_is_behind_the_ball_facing_the_target),
+        cmocka_unit_test(test_approach_pose_stays_on_the_field),
         cmocka_unit_test(test_ball_at_foot_and_the_leg_on_its_side),
         cmocka_unit_test(test_shoot_applies_at_the_ball_facing_the_goal_in_range),
         cmocka_unit_test(test_shoot_does_not_apply_out_of_range_or_facing_away),
