@@ -64,6 +64,7 @@ struct match {
     struct cb_player_config config;
     uint32_t err_hist[CB_MAX_ROBOTS][ERR_BINS];
     uint32_t last_cognition[CB_MAX_ROBOTS];
+    cb_time_us last_sent[CB_MAX_ROBOTS]; /* its last team message */
     double stuck_from[CB_MAX_ROBOTS][2];
     double stuck_walk_s[CB_MAX_ROBOTS];
     int team[CB_MAX_ROBOTS], number[CB_MAX_ROBOTS];
@@ -259,7 +260,17 @@ static void send_gc(struct match *m, cb_time_us now)
     }
 }
 
-static void network(struct match *m, const struct sim_match_args *a, struct sim_match_result *res, cb_time_us now)
+/* Removal for the takeover figure: the home attacker goes off; the time
+ * until a teammate plays its role. With silence_at_s the attacker stays on
+ * and only its messages stop (a dead radio): the time counts from its last
+ * message. */
+struct takeover {
+    int robot, role, done, silent;
+    cb_time_us at;
+};
+
+static void network(struct match *m, const struct sim_match_args *a, struct sim_match_result *res, cb_time_us now,
+                    struct takeover *tk)
 {
     struct sim_world *w = &m->world;
     for (int r = 0; r < w->n_robots; r++) {
@@ -270,12 +281,15 @@ static void network(struct match *m, const struct sim_match_args *a, struct sim_
         int behaviour = m->team[r] ? a->away : a->home;
         if (behaviour == CB_PLAN_CHASER)
             continue; /* the baseline does not talk */
+        if (tk->silent && r == tk->robot)
+            continue; /* its radio is dead */
         struct cb_team_message msg;
         uint8_t buf[CB_TEAM_PACKET_SIZE];
         cb_player_team_out(pl, now, &msg);
         size_t len = cb_team_packet_encode(&msg, buf, sizeof buf);
         sim_network_send(&m->net, r, w->n_robots, buf, len, now);
         res->robot[r].msgs_sent++;
+        m->last_sent[r] = now;
     }
     struct sim_net_packet pk;
     while (sim_network_poll(&m->net, now, &pk)) {
@@ -403,20 +417,23 @@ static void publish_match(struct match *m, struct cb_telemetry_out *out)
     CB_TELEMETRY_SEND(out, CB_CH_MATCH, cblcm_match_t, &mm);
 }
 
-/* Removal for the takeover figure: the home attacker goes off; the time
- * until a teammate plays its role. */
-struct takeover {
-    int robot, role, done;
-    cb_time_us at;
-};
-
 static void takeover_step(struct match *m, const struct sim_match_args *a, struct takeover *tk,
                           struct sim_match_result *res)
 {
     struct sim_world *w = &m->world;
     double played = a->half_s - m->ref.clock_s;
-    if (tk->robot < 0 && !tk->done && a->remove_at_s > 0 && m->ref.first_half && m->ref.state == CB_GC_PLAYING &&
-        played >= a->remove_at_s) {
+    if (tk->robot < 0 && !tk->done && a->silence_at_s > 0 && m->ref.first_half && m->ref.state == CB_GC_PLAYING &&
+        played >= a->silence_at_s) {
+        for (int r = 0; r < w->n_robots; r++)
+            if (m->team[r] == 0 && w->robots[r].player.robot.team.my_role == CB_ROLE_ATTACKER)
+                tk->robot = r;
+        if (tk->robot >= 0) {
+            tk->role = CB_ROLE_ATTACKER;
+            tk->silent = 1;
+            tk->at = m->last_sent[tk->robot]; /* from its last message */
+        }
+    } else if (tk->robot < 0 && !tk->done && a->remove_at_s > 0 && m->ref.first_half &&
+               m->ref.state == CB_GC_PLAYING && played >= a->remove_at_s) {
         for (int r = 0; r < w->n_robots; r++)
             if (m->team[r] == 0 && w->robots[r].player.robot.team.my_role == CB_ROLE_ATTACKER)
                 tk->robot = r;
@@ -521,7 +538,7 @@ int sim_match_run(const struct sim_match_args *a, struct sim_match_result *res, 
         out.log = log;
     }
     struct sim_world *w = &m->world;
-    struct takeover tk = {-1, 0, 0, 0};
+    struct takeover tk = {-1, 0, 0, 0, 0};
     double t0 = wall_now(), c0 = cpu_now(), next_progress = t0 + 2.0;
     for (;;) {
         if (m->ref.finished || (a->max_s > 0 && (double)w->now * 1e-6 >= a->max_s))
@@ -539,7 +556,7 @@ int sim_match_run(const struct sim_match_args *a, struct sim_match_result *res, 
             res->crashes++;
             break;
         }
-        network(m, a, res, w->now);
+        network(m, a, res, w->now, &tk);
         play_stats(m, res);
         for (int r = 0; r < w->n_robots; r++)
             if (w->robots[r].player.cognition_cycles != 0 && m->camera.frames[r] &&
@@ -622,8 +639,8 @@ void sim_match_print(FILE *f, const char *scenario, const struct sim_match_args 
             (unsigned long long)res->msgs_sent, res->crashes, res->stuck, res->ball_lost, res->outs, res->removals,
             a->loss, a->blur, a->bodies, res->sim_s, res->wall_s, res->rtf, res->cpu_s, res->cpu_rtf, res->physics_share,
             res->render_share, cog, res->motion_share, res->finished);
-    if (res->takeover_s >= 0 || a->remove_at_s > 0)
-        fprintf(f, " takeover_s=%.2f", res->takeover_s);
+    if (res->takeover_s >= 0 || a->remove_at_s > 0 || a->silence_at_s > 0)
+        fprintf(f, " takeover_s=%.3f", res->takeover_s);
     fprintf(f, "\n");
     for (int r = 0; r < res->robots; r++) {
         const struct sim_match_robot *o = &res->robot[r];

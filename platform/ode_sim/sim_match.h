@@ -27,6 +27,7 @@ struct sim_match_args {
     double max_s;              /* > 0: stop after this much simulated time */
     double remove_at_s;        /* > 0: remove home player remove_number this far into play (takeover) */
     int remove_number;
+    double silence_at_s;       /* > 0: the home attacker's team messages stop this far into play (silent takeover) */
     double ready_s;            /* > 0: READY's limit instead of the referee's 20 s (short test matches) */
     const char *log;           /* LCM log (telemetry, truth, CB_MATCH) or NULL */
     const char *config_dir;
@@ -51,7 +52,7 @@ struct sim_match_result {
     uint64_t msgs_sent, msgs_dropped;
     double sim_s, wall_s, cpu_s, rtf, cpu_rtf;
     double physics_share, render_share, cognition_share, motion_share; /* of the run's CPU time */
-    double takeover_s;         /* s from the removal until a teammate is attacker; -1: not measured */
+    double takeover_s;         /* s from the removal (or the silent robot's last message) until a teammate is attacker; -1: not measured */
     int finished;              /* the referee blew the final whistle */
     struct sim_match_robot robot[CB_MAX_ROBOTS];
     struct sim_play_stats play; /* reaches, touches, pushes, time fallen / removed / lost (sim_play_stats.h) */

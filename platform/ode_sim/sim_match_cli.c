@@ -25,6 +25,8 @@ static void usage(FILE *f)
             "  --duration S       stop after S simulated seconds (default: the whole match)\n"
             "  --ready-seconds S  READY's limit (default 20 s; shorter for quick test matches)\n"
             "  --remove-at S      remove the home attacker S s into the first half (takeover_s)\n"
+            "  --silence-at S     the home attacker's messages stop S s into the first half, it plays on\n"
+            "                     (takeover_s: from its last message to a teammate's attacking)\n"
             "  --width PX         camera image width, 320 or 640 (default 320; 15 frames per s, as the Nao)\n"
             "  --blur             the renderer's motion blur (default off: it costs 10x the frame)\n"
             "  --bodies           draw robots from their ODE links (default: simple robots, own body unseen)\n"
@@ -126,6 +128,8 @@ int sim_match_cli_main(int argc, char **argv)
             bad = num(val, 0.1, 120, &a.ready_s);
         else if (strcmp(name, "--remove-at") == 0)
             bad = num(val, 0.01, 3600, &a.remove_at_s);
+        else if (strcmp(name, "--silence-at") == 0)
+            bad = num(val, 0.01, 3600, &a.silence_at_s);
         else if (strcmp(name, "--width") == 0)
             bad = num(val, 32, 640, &d) || d != (int)d || ((int)d % 2) || (a.width = (int)d, 0);
         else if (strcmp(name, "--log") == 0)

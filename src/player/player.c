@@ -25,7 +25,7 @@ void cb_player_default_params(struct cb_player_params *p)
     p->team_number = 1;
     p->player_number = 1;
     p->team_color = CB_TEAM_BLUE;
-    p->teammate_timeout_s = 1.9f;
+    p->teammate_timeout_s = 1.85f;
 }
 
 void cb_player_default_config(struct cb_player_config *c)
