@@ -266,11 +266,11 @@ static void test_silent_teammate_drops_out_after_timeout(void **state)
     init_default(&player, 1);
     struct cb_team_message m = mate_message(1, 3);
     cb_player_team_in(&player, &m, 1000000);
-    struct cb_image img = no_image(2900000);
-    cb_player_cognition(&player, &img, &s, 2900000); /* 1.9 s later: still there */
+    struct cb_image img = no_image(2800000);
+    cb_player_cognition(&player, &img, &s, 2800000); /* 1.8 s later: still there */
     assert_int_equal(player.robot.team.mates[2].active, 1);
-    img = no_image(3100000);
-    cb_player_cognition(&player, &img, &s, 3100000); /* 2.1 s: gone */
+    img = no_image(2900000);
+    cb_player_cognition(&player, &img, &s, 2900000); /* 1.9 s, beyond the 1.85 s timeout: gone */
     assert_int_equal(player.robot.team.mates[2].active, 0);
 }
 
