@@ -22,6 +22,9 @@ for k in scenario=match score= goals_home= goals_away= falls= loc_err_med= msgs_
   echo "$line" | grep -q " $k"; check "match result has $k" $?
 done
 [ "$(echo "$out" | grep -c '^robot: ')" = 4 ]; check "one robot line per robot (2 v 2)" $?
+echo "$out" | grep -q '^play: ball_home_half_s=[0-9]* ball_away_half_s=[0-9]* ball_still_s=[0-9]*$'; check "play line" $?
+[ "$(echo "$out" | grep -c '^play_robot: .* touches=[0-9]* touches_fwd=[0-9]* push_m=.* fallen_s=[0-9]* removed_s=[0-9]* lost_s=[0-9]*')" = 4 ]
+check "one play_robot line per robot" $?
 echo "$out" | grep '^robot: team=home number=2' | grep -qv 'msgs_sent=0 '; check "market robots send team messages" $?
 echo "$out" | grep '^robot: team=away number=2' | grep -q 'msgs_sent=0 '; check "chaser robots send none" $?
 echo "$out" | grep '^robot: team=home number=1' | grep -q 'gc_ignored=[1-9]'; check "bad GC packets are ignored and counted" $?
