@@ -71,6 +71,7 @@ struct cb_plan_params {
     int behaviour;         /* enum cb_plan_behaviour */
     struct cb_market_params market;
     float role_hysteresis; /* s of cost taken off this robot's broadcast C_ES while it is the attacker */
+    int keeper_min;        /* robots in play (heard, not penalized, itself included) a goalkeeper needs; fewer: it plays the field */
     /* The role factory's recipes: chain[kind] is the ordered action list of
      * role kind (enum cb_action_id, CB_ACTION_NONE ends it early). */
     int chain[CB_PLAN_ROLE_KIND_NUM][CB_PLAN_MAX_CHAIN];
@@ -79,10 +80,14 @@ struct cb_plan_params {
     float kick_width;      /* m: ... and at most this far sideways from a foot's line */
     float foot_offset;     /* m: a foot's line from the robot's centre line */
     float align_tol;       /* rad: facing the target within this is aligned */
-    float near_ball;       /* m: inside this the robot aligns behind the ball instead of going to it */
+    float near_ball;       /* m: inside this, behind the ball, the robot lines up on the approach pose instead of going round */
+    float charge_s;        /* s a push lasts once started: the robot walks on blind through the ball under its camera */
+    float charge_bearing;  /* rad: a push starts with the ball at most this far off the robot's heading ... */
+    float charge_reach;    /* m: ... and at most approach_dist + this ahead, seen within the last 0.5 s */
     float shoot_range;     /* m from the opponent goal centre inside which the attacker shoots (else dribbles) */
     int use_kick;          /* 0: never kick, dribble and push instead */
     float ball_timeout;    /* s: own ball estimate older than this is not used */
+    int goal_seen_frames;  /* camera frames: both opponent posts seen within this put the goal where they are; 0 never */
     float team_ball_timeout; /* s: a teammate's ball older than this is not used */
     float team_ball_near;  /* m: a teammate's ball closer to me than this is searched for, not walked to */
     float support_dist;    /* m: the supporter's distance behind and beside the ball */
@@ -120,6 +125,9 @@ struct cb_plan {
     struct cb_vec2 last_ball_rel; /* m, robot frame, at the last own sighting */
     cb_time_us last_ball_at;      /* when; 0 never */
     cb_time_us kick_since; /* when the kick now running was asked for, 0 none */
+    cb_time_us charge_until; /* the push under way ends then; 0 none */
+    cb_time_us ball_void_before; /* own ball sightings older than this are not used (the ball went under the camera in a push) */
+    int charges;           /* pushes started */
 };
 
 /* Writes the default planner parameters into p. */

@@ -33,7 +33,10 @@ struct cb_plan_view {
     struct cb_vec2 ball_rel;     /* m, robot frame (from the own world model when seen, else from ball) */
     int ball_known;              /* own recent estimate, or a teammate's */
     int ball_own;                /* the ball comes from this robot's own world model */
-    struct cb_vec2 goal_opp;     /* m, centre of the goal attacked */
+    float ball_age_s;            /* s since the own world model last saw the ball (ball_own) */
+    int charging;                /* a push (cb_plan.charge_until) is under way */
+    struct cb_vec2 goal_opp;     /* m, centre of the goal attacked (where its posts were just seen, when they were) */
+    int goal_seen;               /* goal_opp comes from both its posts seen within goal_seen_frames */
     struct cb_vec2 goal_own;     /* m, centre of the goal defended */
     /* Teammates heard (active, not penalized); obstacles = their positions. */
     int n_mates;
@@ -89,7 +92,9 @@ void cb_actions_act(int id, const struct cb_plan_params *p, const struct cb_plan
  * Returns its id, or CB_ACTION_NONE (out: stand, head scanning) when none does. */
 int cb_actions_run_chain(const int *chain, int n, const struct cb_plan_params *p, const struct cb_plan_view *v,
                          struct cb_plan *pl, struct cb_motion_request *out);
-/* The pose behind the ball on the line from the ball to target, facing target. */
+/* The pose approach_dist behind the ball on the line from the ball to
+ * target, facing target; kept at most 0.1 m beyond the field lines (a ball
+ * on the line is approached from the field). */
 struct cb_pose2d cb_actions_approach_pose(const struct cb_plan_params *p, struct cb_vec2 ball, struct cb_vec2 target);
 /* Whether the ball at ball_rel (robot frame) is in front of a foot, close
  * enough to kick or push; *leg gets the cb_foot on the ball's side. */

@@ -32,6 +32,7 @@ static const struct cb_param_desc plan_params[] = {
     CB_PARAM_F(struct cb_plan_params, "market", "clear_width", market.clear_width, 0.01, 2.0),
     CB_PARAM_I(struct cb_plan_params, "market", "goalkeeper", market.goalkeeper_number, 0, CB_MAX_TEAM),
     CB_PARAM_F(struct cb_plan_params, "market", "role_hysteresis", role_hysteresis, 0.0, 100.0),
+    CB_PARAM_I(struct cb_plan_params, "market", "keeper_min", keeper_min, 0, CB_MAX_TEAM),
     CHAIN("goalkeeper", CB_PLAN_ROLE_GOALKEEPER),
     CHAIN("attacker", CB_PLAN_ROLE_ATTACKER),
     CHAIN("defender", CB_PLAN_ROLE_DEFENDER),
@@ -42,9 +43,13 @@ static const struct cb_param_desc plan_params[] = {
     CB_PARAM_F(struct cb_plan_params, "actions", "foot_offset", foot_offset, 0.0, 0.3),
     CB_PARAM_F(struct cb_plan_params, "actions", "align_tol", align_tol, 0.01, 3.2),
     CB_PARAM_F(struct cb_plan_params, "actions", "near_ball", near_ball, 0.05, 3.0),
+    CB_PARAM_F(struct cb_plan_params, "actions", "charge_s", charge_s, 0.0, 10.0),
+    CB_PARAM_F(struct cb_plan_params, "actions", "charge_bearing", charge_bearing, 0.0, 1.5),
+    CB_PARAM_F(struct cb_plan_params, "actions", "charge_reach", charge_reach, 0.0, 2.0),
     CB_PARAM_F(struct cb_plan_params, "actions", "shoot_range", shoot_range, 0.0, 10.0),
     CB_PARAM_B(struct cb_plan_params, "actions", "use_kick", use_kick),
     CB_PARAM_F(struct cb_plan_params, "actions", "ball_timeout", ball_timeout, 0.0, 60.0),
+    CB_PARAM_I(struct cb_plan_params, "actions", "goal_seen_frames", goal_seen_frames, 0, 1000),
     CB_PARAM_F(struct cb_plan_params, "actions", "team_ball_timeout", team_ball_timeout, 0.0, 60.0),
     CB_PARAM_F(struct cb_plan_params, "actions", "team_ball_near", team_ball_near, 0.0, 10.0),
     CB_PARAM_F(struct cb_plan_params, "actions", "support_dist", support_dist, 0.1, 5.0),
@@ -85,24 +90,29 @@ void cb_plan_default_params(struct cb_plan_params *p)
     p->behaviour = CB_PLAN_MARKET;
     cb_market_default_params(&p->market);
     p->role_hysteresis = 2.0f;
+    p->keeper_min = 3;
     memcpy(p->chain, default_chains, sizeof p->chain);
     p->kick_dist = 0.25f;
     p->kick_width = 0.07f;
     p->foot_offset = 0.05f;
     p->align_tol = 0.3f;
-    p->near_ball = 0.45f;
+    p->near_ball = 1.0f;
+    p->charge_s = 3.0f;
+    p->charge_bearing = 0.25f;
+    p->charge_reach = 0.4f;
     p->shoot_range = 2.0f;
     p->use_kick = 0;
     p->ball_timeout = 3.0f;
+    p->goal_seen_frames = 15;
     p->team_ball_timeout = 2.0f;
     p->team_ball_near = 1.0f;
     p->support_dist = 1.0f;
-    p->block_frac = 0.4f;
+    p->block_frac = 0.65f;
     p->own_half_margin = 0.3f;
     p->search_turn = 0.6f;
     p->blind_dist = 0.5f;
     p->back_off_s = 2.0f;
-    p->search_period = 10.0f;
+    p->search_period = 5.0f;
     p->avoid_radius = 0.35f;
     p->turn_gain = 1.5f;
     p->max_vx = 1.0f;
@@ -179,6 +189,19 @@ void cb_plan_step(struct cb_plan *pl, const struct cb_plan_params *p, int number
     out->stamp = now;
     stand(p, out);
     cb_plan_view_build(p, number, now, game, world, pose, team, &v);
+    if (game->state != CB_GAME_PLAYING || game->penalized || status->fallen)
+        pl->charge_until = 0;
+    if (pl->charge_until && now >= pl->charge_until) {
+        /* The push is over; what the world model still says of the ball it
+         * lost under the camera is odometry on a ball that has moved: search. */
+        pl->charge_until = 0;
+        pl->ball_void_before = now;
+    }
+    v.charging = pl->charge_until != 0;
+    if (v.ball_own && world->ball.last_seen < pl->ball_void_before) {
+        v.ball_own = v.ball_known = 0;
+        v.ball_rel = cb_vec2_make(0.0f, 0.0f);
+    }
     if (v.ball_own && world->ball.frames_unseen <= 0) {
         /* A lost ball is searched for where it was last seen. */
         pl->search_dir = v.ball_rel.y >= 0.0f ? 1 : -1;
