@@ -237,6 +237,30 @@ static void runs_end(struct run_state *rs, struct cb_scan *s)
     s->overflow = rs->overflow;
 }
 
+/* Opens a run of class c at (u, v) on line li in the next free slot and
+ * chains it behind its class's last run. Returns the run the next change
+ * closes: the new one, or the scratch run when the array is full (counted
+ * in overflow). */
+HOT_INLINE struct cb_scan_run *open_run(struct run_state *rs, struct cb_scan_run **slot, int *nr, int u, int v,
+                                        unsigned c, int step, int li)
+{
+    if (*nr >= CB_MAX_SCAN_RUNS) {
+        rs->overflow++;
+        return rs->scratch;
+    }
+    struct cb_scan_run *r = (*slot)++;
+    r->u0 = (int16_t)u;
+    r->v0 = (int16_t)v;
+    r->cls = (uint8_t)c;
+    r->step = (uint8_t)step;
+    r->line = (uint16_t)li;
+    *rs->tail[c] = (int16_t)*nr;
+    rs->tail[c] = &r->next;
+    rs->count[c]++;
+    (*nr)++;
+    return r;
+}
+
 /* Samples along a line whose column stays u: the number of steps of d (16.16)
  * from f before the column changes, at most n. */
 static inline int same_column(int64_t f, int64_t d, int n)
@@ -322,23 +346,8 @@ HOT_INLINE int scan_upright(struct run_state *rs, int li, const uint8_t *cls_of,
             if (q != q0)
                 pv = vc - step;
             open->v1 = (int16_t)pv;
-            if (nr < CB_MAX_SCAN_RUNS) {
-                struct cb_scan_run *r = slot++;
-                r->u0 = (int16_t)u;
-                r->v0 = (int16_t)vc;
-                r->u1 = (int16_t)u;
-                r->cls = (uint8_t)c;
-                r->step = (uint8_t)step;
-                r->line = (uint16_t)li;
-                *rs->tail[c] = (int16_t)nr;
-                rs->tail[c] = &r->next;
-                rs->count[c]++;
-                nr++;
-                open = r;
-            } else {
-                rs->overflow++;
-                open = rs->scratch;
-            }
+            open = open_run(rs, &slot, &nr, u, vc, c, step, li);
+            open->u1 = (int16_t)u; /* an upright run ends in its own column */
             cur = c;
             if (q == last)
                 break;
@@ -392,22 +401,7 @@ HOT_INLINE int scan_slanted(struct run_state *rs, int li, const uint8_t *cls_of,
                 }
                 open->u1 = (int16_t)pu;
                 open->v1 = (int16_t)pv;
-                if (nr < CB_MAX_SCAN_RUNS) {
-                    struct cb_scan_run *r = slot++;
-                    r->u0 = (int16_t)u;
-                    r->v0 = (int16_t)vc;
-                    r->cls = (uint8_t)c;
-                    r->step = (uint8_t)step;
-                    r->line = (uint16_t)li;
-                    *rs->tail[c] = (int16_t)nr;
-                    rs->tail[c] = &r->next;
-                    rs->count[c]++;
-                    nr++;
-                    open = r;
-                } else {
-                    rs->overflow++;
-                    open = rs->scratch;
-                }
+                open = open_run(rs, &slot, &nr, u, vc, c, step, li);
                 cur = c;
                 if (q == last)
                     break;
