@@ -33,4 +33,14 @@ struct cb_game {
     uint32_t packets_ignored;  /* malformed or foreign packets */
 };
 
+/* The robot's side of the GameController return channel: what it has to
+ * say and when it last said something. */
+struct cb_gc_return {
+    cb_time_us last_sent;      /* us, when the last return packet went out */
+    int sent_any;              /* 1 once a packet went out */
+    int has_pending;           /* 1 while the chest button's request waits */
+    uint32_t pending;          /* enum cb_gc_return_message of that request */
+    uint32_t sent;             /* return packets written */
+};
+
 #endif

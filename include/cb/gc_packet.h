@@ -24,7 +24,9 @@
 enum cb_gc_team_colour { CB_GC_TEAM_BLUE = 0, CB_GC_TEAM_RED = 1 };
 enum cb_gc_goal_colour { CB_GC_GOAL_BLUE = 0, CB_GC_GOAL_YELLOW = 1 };
 enum cb_gc_state { CB_GC_INITIAL = 0, CB_GC_READY = 1, CB_GC_SET = 2, CB_GC_PLAYING = 3, CB_GC_FINISHED = 4 };
-enum cb_gc_return_message { CB_GC_MAN_PENALISE = 0, CB_GC_MAN_UNPENALISE = 1 };
+/* Return messages: the two of v1, and ALIVE of the 2013 v7 headers, which
+ * tells the GameController the robot is on the network. */
+enum cb_gc_return_message { CB_GC_MAN_PENALISE = 0, CB_GC_MAN_UNPENALISE = 1, CB_GC_ALIVE = 2 };
 
 /* Why a packet was refused (0: accepted). */
 enum cb_gc_result {

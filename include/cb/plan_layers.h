@@ -8,8 +8,9 @@
  *   goalkeeper.c  cb_goalkeeper_   the goalkeeper's guard point and clearing
  *   roles.c       cb_roles_        the role factory and the market's role choice
  *   chaser.c      cb_chaser_       the baseline: everyone chases the ball
- *   game_state.c  cb_game_state_   GameController packets in, what each game
- *                                  state asks, kick-off positions
+ *   game_state.c  cb_game_state_   GameController packets in, return packets
+ *                                  out, what each game state asks, kick-off
+ *                                  positions
  * All are pure functions of their arguments (the state lives in struct cb_plan). */
 #ifndef CB_PLAN_LAYERS_H
 #define CB_PLAN_LAYERS_H
@@ -165,6 +166,19 @@ int cb_game_state_mode(const struct cb_game *g);
  * packets_ignored. Returns the enum cb_gc_result. */
 int cb_game_state_packet_in(struct cb_game *game, const uint8_t *buf, size_t len, int team_number,
                             int player_number, cb_time_us now);
+/* How often a robot tells the GameController it is alive (1 Hz: the later
+ * rules cap return packets at 2 per second). */
+#define CB_GC_RETURN_PERIOD_US 1000000
+/* Whether a return packet is due at now: the chest button's queued request
+ * at once, otherwise ALIVE once per CB_GC_RETURN_PERIOD_US. Returns 1 and
+ * the message (enum cb_gc_return_message) and marks it sent in r, or 0. */
+int cb_game_state_return_due(struct cb_gc_return *r, cb_time_us now, uint32_t *message);
+/* The chest button (2008 rules: the robot handler penalises and
+ * unpenalises by hand): queues MAN_PENALISE, or MAN_UNPENALISE while game
+ * says penalized. The GameController answers in its next packet; with no
+ * GameController heard yet (packets_received 0) the button also toggles
+ * game->penalized itself. */
+void cb_game_state_button(struct cb_game *game, struct cb_gc_return *r);
 /* The kick-off position of player `number` (1..CB_MAX_TEAM) in the team's
  * field frame (2008 rules: own half; the kicking team's attacker at the
  * centre circle, the other team outside it). */

@@ -4,7 +4,8 @@
  *                        localization -> planner -> motion request;
  *   cb_player_motion     at actuator rate (100 Hz): engines -> joint targets,
  *                        stiffness, odometry;
- *   cb_player_team_in/out, cb_player_game_in: team messages and game state.
+ *   cb_player_team_in/out, cb_player_game_in, cb_player_gc_return_out,
+ *   cb_player_chest_button: team messages and game state.
  * Cognition and motion meet only in p->exchange (the report's Figure 2.5):
  * cognition writes the motion request there and reads odometry and motion
  * status; motion does the opposite. In the simulator they run in lock-step;
@@ -19,6 +20,7 @@
 #include "cb/camera_model.h"
 #include "cb/colortable.h"
 #include "cb/config.h"
+#include "cb/gc_packet.h"
 #include "cb/loc.h"
 #include "cb/motion.h"
 #include "cb/plan.h"
@@ -68,6 +70,7 @@ struct cb_player {
     struct cb_motion motion;
     uint32_t cognition_cycles;
     uint32_t motion_cycles;
+    int chest_down;            /* the chest button at the last cognition cycle */
 };
 
 /* The parameter table for config/player.ini. */
@@ -88,7 +91,8 @@ void cb_player_init(struct cb_player *p, const struct cb_player_config *config, 
 /* One camera-rate cycle on image (pixels may be NULL when the camera gave no
  * frame) with the sensors read at capture time: the camera matrix comes from
  * their joint angles and torso_angle through the config's body (invalid
- * without a frame, sensors or body), then vision. */
+ * without a frame, sensors or body), then vision. A press of the chest
+ * button (released at the last cycle, down now) is cb_player_chest_button. */
 void cb_player_cognition(struct cb_player *p, const struct cb_image *image,
                          const struct cb_sensors *sensors, cb_time_us now);
 /* One actuator cycle: writes the joint targets and stiffness into act. */
@@ -102,5 +106,11 @@ int cb_player_team_in(struct cb_player *p, const struct cb_team_message *msg, cb
 void cb_player_team_out(struct cb_player *p, cb_time_us now, struct cb_team_message *msg);
 /* Takes the game state (parsed from the GameController or set by buttons). */
 void cb_player_game_in(struct cb_player *p, const struct cb_game *game, cb_time_us now);
+/* Writes this robot's GameController return packet into out when one is due
+ * at now (cb_game_state_return_due). Returns CB_GC_RETURN_SIZE, or 0 when
+ * nothing is due. */
+size_t cb_player_gc_return_out(struct cb_player *p, cb_time_us now, uint8_t out[CB_GC_RETURN_SIZE]);
+/* The chest button was pressed at now (cb_game_state_button). */
+void cb_player_chest_button(struct cb_player *p, cb_time_us now);
 
 #endif

@@ -26,6 +26,7 @@ struct cb_robot {
     struct cb_particles particles;
     struct cb_team team;
     struct cb_game game;
+    struct cb_gc_return gc_return;
     struct cb_motion_request motion_request;
     struct cb_odometry odometry;
     struct cb_motion_status motion_status;

@@ -15,6 +15,7 @@
 #include "cb/config.h"
 #include "cb/player.h"
 #include "cb/telemetry.h"
+#include "gc_link.h"
 #include "lola.h"
 #include "runner.h"
 
@@ -30,6 +31,8 @@ static void usage(FILE *f)
             "  --duration S           stop after S seconds (default: until SIGINT/SIGTERM or the body closes)\n"
             "  --seed N               random seed (default 1)\n"
             "  --lcm URL              publish telemetry (CB_RUNNER, cognition) on this LCM URL\n"
+            "  --gc-port N            GameController UDP port: its packets in, return packets out\n"
+            "                         (default 3838; 0: no GameController link)\n"
             "  --walk M               scripted task instead of the planner's request: stand,\n"
             "                         walk M metres forward by odometry, stand\n"
             "  --cognition-watchdog S every stiffness 0 when cognition is late this long (default 1)\n"
@@ -97,11 +100,19 @@ static void walk_hook(void *ctx, const struct cb_exchange *view, cb_time_us now,
     }
     *req = r;
 }
+/* Closes the network side: telemetry and the GameController link. */
+static void release_links(struct cb_telemetry_out *telemetry, struct cb_gc_link *gc)
+{
+    cb_gc_link_close(gc);
+    cb_telemetry_out_release(telemetry);
+    if (telemetry->lcm)
+        lcm_destroy(telemetry->lcm);
+}
 
 int main(int argc, char **argv)
 {
     const char *backend = NULL, *socket_path = CB_LOLA_SOCKET, *config_dir = NULL, *lcm_url = NULL;
-    double duration = 0.0, seed = 1.0, walk = -1.0;
+    double duration = 0.0, seed = 1.0, walk = -1.0, gc_port = CB_GC_PORT;
     struct cb_runner_params params;
     cb_runner_default_params(&params);
     for (int i = 1; i < argc; i++) {
@@ -134,6 +145,9 @@ int main(int argc, char **argv)
         } else if (strcmp(a, "--seed") == 0) {
             if (parse_double(v, 0, 4294967295.0, &seed) != 0 || seed != floor(seed))
                 return bad("--seed wants an integer >= 0", v);
+        } else if (strcmp(a, "--gc-port") == 0) {
+            if (parse_double(v, 0, 65535, &gc_port) != 0 || gc_port != floor(gc_port))
+                return bad("--gc-port wants a port in 0..65535", v);
         } else if (strcmp(a, "--walk") == 0) {
             if (parse_double(v, 0, 100, &walk) != 0)
                 return bad("--walk wants metres in 0..100", v);
@@ -177,6 +191,12 @@ int main(int argc, char **argv)
 
     static struct cb_lola lola;
     char err[256];
+    struct cb_gc_link gc = {.fd = -1};
+    if (gc_port > 0 && cb_gc_link_open(&gc, (uint16_t)gc_port, (uint16_t)gc_port, err, sizeof err) != 0) {
+        fprintf(stderr, "cerberus-robot: %s\n", err);
+        release_links(&telemetry, &gc);
+        return 1;
+    }
     struct cb_body_backend body;
     cb_lola_backend(&lola, &body);
     struct cb_null_camera null_camera;
@@ -202,9 +222,7 @@ int main(int argc, char **argv)
     if (cb_lola_open(&lola, socket_path, err, sizeof err) != 0) {
         fprintf(stderr, "cerberus-robot: lola: %s\n", err);
         cb_runner_destroy(&runner);
-        cb_telemetry_out_release(&telemetry);
-        if (telemetry.lcm)
-            lcm_destroy(telemetry.lcm);
+        release_links(&telemetry, &gc);
         return 1;
     }
     struct walk_task task;
@@ -216,10 +234,13 @@ int main(int argc, char **argv)
     }
     if (lcm_url)
         runner.telemetry = &telemetry;
+    if (gc.fd >= 0)
+        runner.gc = &gc;
     if (cb_runner_start(&runner) != 0) {
         fprintf(stderr, "cerberus-robot: cannot start the threads\n");
         cb_runner_destroy(&runner);
         cb_lola_close(&lola);
+        release_links(&telemetry, &gc);
         return 1;
     }
     cb_time_us t0 = cb_runner_monotonic_now(NULL);
@@ -254,14 +275,14 @@ int main(int argc, char **argv)
            (unsigned long long)s.skipped_cycles, s.watchdog, (unsigned long long)refused,
            (unsigned long long)lola.counters.unknown_keys, cb_time_to_s(s.cognition_max_us) * 1e3,
            cb_time_to_s(s.motion_max_us) * 1e3, wall, stop);
+    printf(" gc_received=%u gc_ignored=%u gc_returns=%llu", runner.cognition->robot.game.packets_received,
+           runner.cognition->robot.game.packets_ignored, (unsigned long long)gc.returns_sent);
     if (walk >= 0)
         printf(" walked_odometry_m=%.3f walk_done=%d", task.walked, task.phase == 2);
     printf("\n");
     fflush(stdout);
     cb_runner_destroy(&runner);
     cb_lola_close(&lola);
-    cb_telemetry_out_release(&telemetry);
-    if (telemetry.lcm)
-        lcm_destroy(telemetry.lcm);
+    release_links(&telemetry, &gc);
     return s.stop == CB_STOP_BODY_ERROR ? 1 : 0;
 }

@@ -9,6 +9,7 @@
 
 #include "cb/telemetry.h"
 #include "cblcm_runner_t.h"
+#include "gc_link.h"
 
 void cb_runner_default_params(struct cb_runner_params *p)
 {
@@ -193,6 +194,8 @@ int cb_runner_image_cycle(struct cb_runner *r)
     cb_exchange_get_motion(&r->exchange, &p->exchange.odometry, &p->exchange.status);
     struct cb_sensors sensors;
     int have_sensors = cb_exchange_sensors_at(&r->exchange, img.stamp, &sensors) == 0;
+    if (r->gc)
+        cb_gc_link_cycle(r->gc, p, b); /* the game state for this cycle, the return packet when due */
     cb_player_cognition(p, &img, have_sensors ? &sensors : NULL, b);
     if (r->hook)
         r->hook(r->hook_ctx, &p->exchange, b, &p->exchange.request);

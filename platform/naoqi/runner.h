@@ -38,6 +38,7 @@
 #include "exchange.h"
 
 struct cb_telemetry_out;
+struct cb_gc_link;
 
 /* Time source; the default is CLOCK_MONOTONIC. A test may script it for a
  * single-threaded cb_runner_image_cycle. */
@@ -112,6 +113,7 @@ struct cb_runner {
     struct cb_body_backend body;
     struct cb_runner_clock clock;
     struct cb_telemetry_out *telemetry; /* image thread only; NULL: none */
+    struct cb_gc_link *gc;       /* image thread only: the GameController link; NULL: none */
     cb_runner_request_hook hook;
     void *hook_ctx;
     struct cb_runner_exchange exchange;

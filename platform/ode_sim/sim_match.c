@@ -200,6 +200,19 @@ static void send_gc(struct match *m, cb_time_us now)
     }
 }
 
+/* Every robot's GameController return packets (ALIVE once a second, the
+ * chest button's requests) to the referee; the link is lossless, like the
+ * GameController's own packets to the robots. */
+static void gc_returns(struct match *m, cb_time_us now)
+{
+    for (int r = 0; r < m->world.n_robots; r++) {
+        uint8_t buf[CB_GC_RETURN_SIZE];
+        size_t len = cb_player_gc_return_out(&m->world.robots[r].player, now, buf);
+        if (len)
+            sim_referee_return_in(&m->ref, &m->world, buf, len, (double)now * 1e-6);
+    }
+}
+
 /* Removal for the takeover figure: the home attacker goes off; the time
  * until a teammate plays its role. With silence_at_s the attacker stays on
  * and only its messages stop (a dead radio): the time counts from its last
@@ -437,6 +450,7 @@ static void finish(struct match *m, struct sim_match_result *res)
         o->msgs_dropped = pl->robot.team.messages_dropped;
         o->gc_received = pl->robot.game.packets_received;
         o->gc_ignored = pl->robot.game.packets_ignored;
+        o->gc_returns = m->ref.robots[r].returns;
         for (int i = 0; i < ERR_BINS; i++)
             all[i] += m->err_hist[r][i];
         res->falls += o->falls;
@@ -497,6 +511,7 @@ int sim_match_run(const struct sim_match_args *a, struct sim_match_result *res, 
             break;
         }
         network(m, a, res, w->now, &tk);
+        gc_returns(m, w->now);
         play_stats(m, res);
         for (int r = 0; r < w->n_robots; r++)
             if (w->robots[r].player.cognition_cycles != 0 && m->camera.frames[r] &&
@@ -586,11 +601,12 @@ void sim_match_print(FILE *f, const char *scenario, const struct sim_match_args 
         const struct sim_match_robot *o = &res->robot[r];
         fprintf(f,
                 "robot: team=%s number=%d goals=%d falls=%d loc_err_med=%.3f role_switches=%d msgs_sent=%llu "
-                "msgs_received=%llu msgs_dropped=%llu removals=%d removals_leaving=%d stuck=%d gc_received=%u gc_ignored=%u\n",
+                "msgs_received=%llu msgs_dropped=%llu removals=%d removals_leaving=%d stuck=%d gc_received=%u gc_ignored=%u "
+                "gc_returns=%u\n",
                 o->team ? "away" : "home", o->number, o->goals, o->falls, o->loc_err_med, o->role_switches,
                 (unsigned long long)o->msgs_sent, (unsigned long long)o->msgs_received,
                 (unsigned long long)o->msgs_dropped, o->removals, o->removals_leaving, o->stuck, o->gc_received,
-                o->gc_ignored);
+                o->gc_ignored, o->gc_returns);
     }
     int team[CB_MAX_ROBOTS], number[CB_MAX_ROBOTS];
     for (int r = 0; r < res->robots; r++) {

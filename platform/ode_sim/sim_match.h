@@ -42,6 +42,7 @@ struct sim_match_robot {
     double loc_err_med;        /* m, median |estimate - truth| while in play */
     uint64_t msgs_sent, msgs_received, msgs_dropped;
     uint32_t gc_received, gc_ignored;
+    uint32_t gc_returns;       /* its return packets the referee took */
 };
 
 struct sim_match_result {

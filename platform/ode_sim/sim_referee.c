@@ -321,3 +321,42 @@ void sim_referee_remove(struct sim_referee *ref, struct sim_world *w, int r, int
     if (r >= 0 && r < ref->n_robots)
         remove_robot(ref, w, r, penalty);
 }
+
+static int robot_of(const struct sim_referee *ref, int team_number, int number)
+{
+    for (int r = 0; r < ref->n_robots; r++)
+        if (ref->team_number[ref->robots[r].team] == team_number && ref->robots[r].number == number)
+            return r;
+    return -1;
+}
+
+int sim_referee_return_in(struct sim_referee *ref, struct sim_world *w, const uint8_t *buf, size_t len,
+                          double now_s)
+{
+    int team = 0, number = 0;
+    uint32_t msg = 0;
+    int rc = cb_gc_parse_return(buf, len, &team, &number, &msg);
+    int r = rc == CB_GC_OK ? robot_of(ref, team, number) : -1;
+    if (rc == CB_GC_OK && r < 0)
+        rc = CB_GC_OTHER_TEAMS;
+    if (rc != CB_GC_OK) {
+        ref->returns_ignored++;
+        return rc;
+    }
+    struct sim_referee_robot *rr = &ref->robots[r];
+    ref->returns_received++;
+    rr->returns++;
+    rr->last_return_s = now_s;
+    if (msg == CB_GC_MAN_PENALISE && !rr->penalty)
+        remove_robot(ref, w, r, SIM_PENALTY_MANUAL);
+    else if (msg == CB_GC_MAN_UNPENALISE && rr->penalty == SIM_PENALTY_MANUAL)
+        return_robot(ref, w, r);
+    return CB_GC_OK;
+}
+
+int sim_referee_online(const struct sim_referee *ref, int r, double now_s)
+{
+    if (r < 0 || r >= ref->n_robots || ref->robots[r].returns == 0)
+        return 0;
+    return now_s - ref->robots[r].last_return_s <= 2.0;
+}

@@ -32,6 +32,7 @@
 /* SPL v7 penalty codes used. */
 #define SIM_PENALTY_LEAVING 6       /* leaving the field */
 #define SIM_PENALTY_PICKUP 8        /* request for pick-up (fallen, not up in time) */
+#define SIM_PENALTY_MANUAL 15       /* the robot's handler pressed its chest button */
 
 struct sim_referee_params {
     double half_s;          /* s of PLAYING per half (600) */
@@ -56,6 +57,8 @@ struct sim_referee_robot {
     double down_s;          /* s fallen without a break, get-ups included */
     int removals_fallen, removals_leaving;
     int goals;              /* goals it scored (touched last) */
+    uint32_t returns;       /* return packets accepted from it */
+    double last_return_s;   /* s of sim time, when the last one came */
 };
 
 struct sim_referee {
@@ -76,6 +79,7 @@ struct sim_referee {
     int finished;
     /* Counters. */
     int goals, outs, ball_lost, packets_sent;
+    uint32_t returns_received, returns_ignored; /* return packets taken / refused */
 };
 
 /* Writes the defaults: 10 min halves, READY 20 s, SET 2 s, removal after
@@ -95,6 +99,17 @@ void sim_referee_team_to_world(const struct sim_referee *ref, int t, const doubl
 int sim_referee_step(struct sim_referee *ref, struct sim_world *w, double dt);
 /* Removes robot r now with penalty (SIM_PENALTY_*) for params.penalty_s. */
 void sim_referee_remove(struct sim_referee *ref, struct sim_world *w, int r, int penalty);
+/* Takes one return packet (len bytes) that arrived at now_s: ALIVE marks
+ * its robot on the network, MAN_PENALISE removes it (SIM_PENALTY_MANUAL,
+ * for params.penalty_s like any removal), MAN_UNPENALISE ends a manual
+ * penalty at once. Malformed packets and unknown robots are counted in
+ * returns_ignored. Returns the enum cb_gc_result (CB_GC_OTHER_TEAMS for a
+ * robot not in this game). */
+int sim_referee_return_in(struct sim_referee *ref, struct sim_world *w, const uint8_t *buf, size_t len,
+                          double now_s);
+/* 1 when robot r's last return packet came within 2 s before now_s (what
+ * the GameController shows as online). */
+int sim_referee_online(const struct sim_referee *ref, int r, double now_s);
 /* Fills the GameController packet of now. */
 void sim_referee_packet(const struct sim_referee *ref, struct cb_gc_packet *pk);
 

@@ -34,6 +34,32 @@ int cb_game_state_packet_in(struct cb_game *game, const uint8_t *buf, size_t len
     return rc;
 }
 
+int cb_game_state_return_due(struct cb_gc_return *r, cb_time_us now, uint32_t *message)
+{
+    if (r->has_pending) {
+        *message = r->pending;
+        r->has_pending = 0;
+    } else if (!r->sent_any || now - r->last_sent >= CB_GC_RETURN_PERIOD_US) {
+        *message = CB_GC_ALIVE;
+    } else {
+        return 0;
+    }
+    r->last_sent = now;
+    r->sent_any = 1;
+    r->sent++;
+    return 1;
+}
+
+void cb_game_state_button(struct cb_game *game, struct cb_gc_return *r)
+{
+    r->pending = game->penalized ? CB_GC_MAN_UNPENALISE : CB_GC_MAN_PENALISE;
+    r->has_pending = 1;
+    if (game->packets_received == 0) {
+        game->penalized = !game->penalized;
+        game->penalty_secs = 0;
+    }
+}
+
 /* Kick-off positions by player number - 1 (2008: at most 2 per team; the
  * table goes to CB_MAX_TEAM). Own half, x < 0; the kicking team's first
  * field player stands 0.55 m behind the ball (closer, the ball is below the

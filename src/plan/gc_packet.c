@@ -146,7 +146,7 @@ int cb_gc_parse_return(const uint8_t *buf, size_t len, int *team_number, int *pl
     if (cb_le32(buf + 4) != CB_GC_RETURN_VERSION)
         return CB_GC_BAD_VERSION;
     uint32_t msg = cb_le32(buf + 12);
-    if (msg > CB_GC_MAN_UNPENALISE)
+    if (msg > CB_GC_ALIVE)
         return CB_GC_BAD_FIELD;
     *team_number = cb_le16(buf + 8);
     *player_number = cb_le16(buf + 10);

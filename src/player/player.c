@@ -141,6 +141,11 @@ void cb_player_cognition(struct cb_player *p, const struct cb_image *image, cons
 
     r->now = now;
     r->image = *image;
+    if (sensors) {
+        if (sensors->chest_button && !p->chest_down)
+            cb_player_chest_button(p, now); /* the 2008 manual penalty, on the press */
+        p->chest_down = sensors->chest_button != 0;
+    }
     if (image->yuyv && sensors && c->body.n_links > 0)
         cb_camera_compute(&c->camera, &c->body, sensors->joint_angle, sensors->torso_angle, image->width,
                           image->height, image->stamp, &r->camera);
@@ -237,4 +242,20 @@ void cb_player_game_in(struct cb_player *p, const struct cb_game *game, cb_time_
     if (attack_yellow != p->loc.opponent_goal_yellow)
         cb_loc_set_opponent_goal(&p->loc, attack_yellow);
     cb_vision_set_opponent_goal(&p->vision, attack_yellow);
+}
+
+size_t cb_player_gc_return_out(struct cb_player *p, cb_time_us now, uint8_t out[CB_GC_RETURN_SIZE])
+{
+    uint32_t message;
+    if (!cb_game_state_return_due(&p->robot.gc_return, now, &message))
+        return 0;
+    cb_gc_encode_return(p->robot.team_number, p->robot.player_number, message, out);
+    return CB_GC_RETURN_SIZE;
+}
+
+void cb_player_chest_button(struct cb_player *p, cb_time_us now)
+{
+    struct cb_game g = p->robot.game;
+    cb_game_state_button(&g, &p->robot.gc_return);
+    cb_player_game_in(p, &g, now);
 }

@@ -28,6 +28,9 @@ check "one play_robot line per robot" $?
 echo "$out" | grep '^robot: team=home number=2' | grep -qv 'msgs_sent=0 '; check "market robots send team messages" $?
 echo "$out" | grep '^robot: team=away number=2' | grep -q 'msgs_sent=0 '; check "chaser robots send none" $?
 echo "$out" | grep '^robot: team=home number=1' | grep -q 'gc_ignored=[1-9]'; check "bad GC packets are ignored and counted" $?
+sim_s=$(echo "$line" | sed -E 's/.* sim_s=([0-9]+)\..*/\1/')
+[ "$(echo "$out" | grep -c "^robot: .* gc_returns=$((sim_s + 1))\$")" = 4 ]
+check "every robot tells the referee it is alive once a second" $?
 strip() { sed -E 's/ (wall_s|rtf|cpu_s|cpu_rtf|physics_share|render_share|cognition_share|motion_share)=[0-9.-]+//g'; }
 again=$("$SIM" --scenario match $short --seed 7 --quiet | strip)
 [ "$(echo "$out" | strip)" = "$again" ]; check "same seed, same match" $?

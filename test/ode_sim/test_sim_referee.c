@@ -3,6 +3,7 @@
  * ball and robots are put where each rule applies. */
 #include "cb_test.h"
 
+#include <math.h>
 #include <string.h>
 
 #include "cb/gc_packet.h"
@@ -232,6 +233,47 @@ static void test_packets_at_2_hz_parse_with_the_core(void **state)
     teardown(NULL);
 }
 
+static void test_return_packets_mark_robots_online_and_refuse_strangers(void **state)
+{
+    (void)state;
+    setup(NULL);
+    uint8_t b[CB_GC_RETURN_SIZE];
+    cb_gc_encode_return(2, 2, CB_GC_ALIVE, b); /* away (team 2) player 2 */
+    assert_int_equal(sim_referee_return_in(&ref, &world, b, sizeof b, 3.0), CB_GC_OK);
+    assert_int_equal(ref.robots[1].returns, 1);
+    assert_int_equal(ref.robots[0].returns, 0);
+    assert_int_equal(sim_referee_online(&ref, 1, 4.9), 1);
+    assert_int_equal(sim_referee_online(&ref, 1, 5.1), 0); /* silent for more than 2 s */
+    assert_int_equal(sim_referee_online(&ref, 0, 3.0), 0);
+    cb_gc_encode_return(3, 2, CB_GC_ALIVE, b); /* no team 3 in this game */
+    assert_int_equal(sim_referee_return_in(&ref, &world, b, sizeof b, 3.0), CB_GC_OTHER_TEAMS);
+    assert_int_equal(sim_referee_return_in(&ref, &world, b, 10, 3.0), CB_GC_SHORT);
+    assert_int_equal(ref.returns_ignored, 2);
+    assert_int_equal(ref.returns_received, 1);
+    teardown(NULL);
+}
+
+static void test_manual_penalise_removes_until_unpenalised(void **state)
+{
+    (void)state;
+    to_playing();
+    uint8_t b[CB_GC_RETURN_SIZE];
+    cb_gc_encode_return(1, 2, CB_GC_MAN_PENALISE, b); /* home (team 1) player 2 */
+    sim_referee_return_in(&ref, &world, b, sizeof b, 30.0);
+    assert_int_equal(ref.robots[0].penalty, SIM_PENALTY_MANUAL);
+    struct cb_gc_packet pk;
+    sim_referee_packet(&ref, &pk);
+    assert_int_equal(pk.teams[0].players[1].penalty, SIM_PENALTY_MANUAL);
+    run(5.0);
+    cb_gc_encode_return(1, 2, CB_GC_MAN_UNPENALISE, b);
+    sim_referee_return_in(&ref, &world, b, sizeof b, 35.0);
+    assert_int_equal(ref.robots[0].penalty, 0);
+    double t[3];
+    sim_robot_torso_pose(&world, 0, t);
+    assert_true(fabs(fabs(t[1]) - 0.5 * cb_field_2008.width) < 0.05); /* back on the side line */
+    teardown(NULL);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -245,6 +287,8 @@ int main(void)
         cmocka_unit_test(test_leaving_the_field_is_penalised),
         cmocka_unit_test(test_half_time_swaps_sides_and_colours),
         cmocka_unit_test(test_packets_at_2_hz_parse_with_the_core),
+        cmocka_unit_test(test_return_packets_mark_robots_online_and_refuse_strangers),
+        cmocka_unit_test(test_manual_penalise_removes_until_unpenalised),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -112,6 +112,59 @@ static void test_only_the_kicking_team_enters_the_centre_circle(void **state)
     assert_true(keeper.x < -2.4f); /* in its penalty area */
 }
 
+static void test_alive_goes_out_once_a_second(void **state)
+{
+    (void)state;
+    struct cb_gc_return r;
+    memset(&r, 0, sizeof r);
+    uint32_t msg = 99;
+    assert_int_equal(cb_game_state_return_due(&r, 5000000, &msg), 1); /* the first at once */
+    assert_int_equal(msg, CB_GC_ALIVE);
+    int sent = 1;
+    for (cb_time_us t = 5010000; t <= 8000000; t += 10000) /* 3 s of 100 Hz cycles */
+        sent += cb_game_state_return_due(&r, t, &msg);
+    assert_int_equal(sent, 4); /* at 5, 6, 7 and 8 s */
+    assert_int_equal(r.sent, 4);
+    assert_int_equal(r.last_sent, 8000000);
+}
+
+static void test_button_request_goes_out_before_the_next_alive(void **state)
+{
+    (void)state;
+    struct cb_gc_return r;
+    struct cb_game g;
+    memset(&r, 0, sizeof r);
+    memset(&g, 0, sizeof g);
+    uint32_t msg;
+    assert_int_equal(cb_game_state_return_due(&r, 0, &msg), 1);
+    g.packets_received = 3; /* a GameController is there: it decides */
+    cb_game_state_button(&g, &r);
+    assert_int_equal(g.penalized, 0);
+    assert_int_equal(cb_game_state_return_due(&r, 10000, &msg), 1);
+    assert_int_equal(msg, CB_GC_MAN_PENALISE);
+    assert_int_equal(cb_game_state_return_due(&r, 20000, &msg), 0); /* sent once */
+    g.penalized = 1;
+    cb_game_state_button(&g, &r);
+    assert_int_equal(cb_game_state_return_due(&r, 30000, &msg), 1);
+    assert_int_equal(msg, CB_GC_MAN_UNPENALISE);
+}
+
+static void test_button_toggles_the_penalty_without_a_gamecontroller(void **state)
+{
+    (void)state;
+    struct cb_gc_return r;
+    struct cb_game g;
+    memset(&r, 0, sizeof r);
+    memset(&g, 0, sizeof g);
+    g.state = CB_GAME_PLAYING;
+    cb_game_state_button(&g, &r);
+    assert_int_equal(g.penalized, 1);
+    assert_int_equal(r.pending, CB_GC_MAN_PENALISE);
+    cb_game_state_button(&g, &r);
+    assert_int_equal(g.penalized, 0);
+    assert_int_equal(r.pending, CB_GC_MAN_UNPENALISE);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -120,6 +173,9 @@ int main(void)
         cmocka_unit_test(test_bad_packets_are_ignored_and_counted),
         cmocka_unit_test(test_kickoff_positions_are_in_the_own_half),
         cmocka_unit_test(test_only_the_kicking_team_enters_the_centre_circle),
+        cmocka_unit_test(test_alive_goes_out_once_a_second),
+        cmocka_unit_test(test_button_request_goes_out_before_the_next_alive),
+        cmocka_unit_test(test_button_toggles_the_penalty_without_a_gamecontroller),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

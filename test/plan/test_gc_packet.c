@@ -145,6 +145,9 @@ static void test_return_packet_round_trip(void **state)
     assert_int_equal(player, 2);
     assert_int_equal(msg, CB_GC_MAN_UNPENALISE);
     assert_int_equal(cb_gc_parse_return(b, 15, &team, &player, &msg), CB_GC_SHORT);
+    cb_gc_encode_return(5, 2, CB_GC_ALIVE, b);
+    assert_int_equal(cb_gc_parse_return(b, sizeof b, &team, &player, &msg), CB_GC_OK);
+    assert_int_equal(msg, CB_GC_ALIVE);
     b[12] = 7;
     assert_int_equal(cb_gc_parse_return(b, 16, &team, &player, &msg), CB_GC_BAD_FIELD);
     assert_string_equal(cb_gc_result_name(CB_GC_OVERSIZED), "oversized");

@@ -274,6 +274,47 @@ static void test_silent_teammate_drops_out_after_timeout(void **state)
     assert_int_equal(player.robot.team.mates[2].active, 0);
 }
 
+static void test_return_packet_names_this_robot(void **state)
+{
+    (void)state;
+    init_default(&player, 2);
+    uint8_t b[CB_GC_RETURN_SIZE];
+    int team = -1, number = -1;
+    uint32_t msg = 99;
+    assert_int_equal(cb_player_gc_return_out(&player, 1000000, b), CB_GC_RETURN_SIZE);
+    assert_int_equal(cb_gc_parse_return(b, sizeof b, &team, &number, &msg), CB_GC_OK);
+    assert_int_equal(team, player.robot.team_number);
+    assert_int_equal(number, 2);
+    assert_int_equal(msg, CB_GC_ALIVE);
+    assert_int_equal(cb_player_gc_return_out(&player, 1500000, b), 0);
+    cb_player_chest_button(&player, 1600000); /* no GameController heard: penalised at once */
+    assert_int_equal(player.robot.game.penalized, 1);
+    assert_int_equal(cb_player_gc_return_out(&player, 1610000, b), CB_GC_RETURN_SIZE);
+    assert_int_equal(cb_gc_parse_return(b, sizeof b, &team, &number, &msg), CB_GC_OK);
+    assert_int_equal(msg, CB_GC_MAN_PENALISE);
+}
+
+static void test_chest_button_press_penalises_once(void **state)
+{
+    (void)state;
+    struct cb_sensors s;
+    memset(&s, 0, sizeof s);
+    init_default(&player, 1);
+    s.chest_button = 1;
+    for (int i = 0; i < 5; i++) { /* held over five frames: one press */
+        struct cb_image img = no_image(100000 * (i + 1));
+        cb_player_cognition(&player, &img, &s, 100000 * (i + 1));
+    }
+    assert_int_equal(player.robot.game.penalized, 1);
+    s.chest_button = 0;
+    struct cb_image img = no_image(700000);
+    cb_player_cognition(&player, &img, &s, 700000);
+    s.chest_button = 1;
+    img = no_image(800000);
+    cb_player_cognition(&player, &img, &s, 800000);
+    assert_int_equal(player.robot.game.penalized, 0); /* the second press */
+}
+
 static void test_two_players_share_no_state(void **state)
 {
     (void)state;
@@ -303,6 +344,8 @@ int main(void)
         cmocka_unit_test(test_cognition_consumes_motion_odometry),
         cmocka_unit_test(test_team_messages_from_others_and_self_are_dropped),
         cmocka_unit_test(test_silent_teammate_drops_out_after_timeout),
+        cmocka_unit_test(test_return_packet_names_this_robot),
+        cmocka_unit_test(test_chest_button_press_penalises_once),
         cmocka_unit_test(test_two_players_share_no_state),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
