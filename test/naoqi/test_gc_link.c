@@ -85,17 +85,25 @@ static void init_player(void)
     cb_player_init(&player, &c, 1);
 }
 
-static void test_packets_reach_the_game_and_returns_come_back(void **state)
+/* A fresh player, a GameController socket and a link that answers it. */
+static int open_pair(struct cb_gc_link *l, uint16_t *link_port)
 {
-    (void)state;
     init_player();
     uint16_t gc_port;
     int gc = gc_socket(&gc_port);
-    struct cb_gc_link l;
     char err[200];
-    assert_int_equal(cb_gc_link_open(&l, 0, gc_port, err, sizeof err), 0);
-    uint16_t port = cb_gc_link_port(&l);
-    assert_true(port > 0);
+    assert_int_equal(cb_gc_link_open(l, 0, gc_port, err, sizeof err), 0);
+    *link_port = cb_gc_link_port(l);
+    assert_true(*link_port > 0);
+    return gc;
+}
+
+static void test_packets_reach_the_game_and_returns_come_back(void **state)
+{
+    (void)state;
+    struct cb_gc_link l;
+    uint16_t port;
+    int gc = open_pair(&l, &port);
 
     assert_int_equal(cb_gc_link_cycle(&l, &player, 1000), 0); /* nothing yet, nobody to answer */
     assert_int_equal(l.returns_sent, 0);
@@ -123,13 +131,9 @@ static void test_packets_reach_the_game_and_returns_come_back(void **state)
 static void test_bad_datagrams_are_counted_and_answer_nothing(void **state)
 {
     (void)state;
-    init_player();
-    uint16_t gc_port;
-    int gc = gc_socket(&gc_port);
     struct cb_gc_link l;
-    char err[200];
-    assert_int_equal(cb_gc_link_open(&l, 0, gc_port, err, sizeof err), 0);
-    uint16_t port = cb_gc_link_port(&l);
+    uint16_t port;
+    int gc = open_pair(&l, &port);
     uint8_t b[CB_GC_PACKET_SIZE + 8];
     playing_packet(b);
     send_to(gc, port, b, 40);                     /* short */
