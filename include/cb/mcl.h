@@ -93,6 +93,8 @@ struct cb_mcl_params {
     float switch_ratio;      /* the estimate leaves the previous one's cluster for the best particle's only
                               * when that cluster's weight (posterior mass) is below this share of the other's */
     int switch_steps;        /* steps in a row the other cluster must win before the estimate moves there */
+    int switch_needs_post;   /* 1: while no post is known the estimate never jumps to another cluster */
+    float track_gain;        /* share of the gap to the tracked cluster's mean closed per step (1: none) */
     float conf_decay;        /* confidence factor per step without percepts */
     float field_margin;      /* m beyond the lines where particles may be */
     /* X-MCL */
@@ -185,7 +187,10 @@ void cb_mcl_weigh(struct cb_mcl *m, const struct cb_mcl_params *p, const struct 
  * is known) it moves to the best particle's subset when the previous one's
  * weight (sum of w within the gate) has been below switch_ratio times that
  * one's for switch_steps calls in a row (at once when the previous subset is
- * empty). No error case. */
+ * empty). With keep_previous 1 and switch_needs_post it never jumps: an
+ * empty previous subset keeps the odometry-moved estimate. While it tracks
+ * its own cluster it closes track_gain of the gap to that cluster's mean per
+ * call; a jump (a switch, the first estimate) is taken whole. No error case. */
 void cb_mcl_estimate(struct cb_mcl *m, const struct cb_mcl_params *p, int keep_previous);
 /* Share (0..reset_share_max) of the set Augmented MCL refreshes now: 1 - w_fast / w_slow. */
 float cb_mcl_reset_share(const struct cb_mcl *m, const struct cb_mcl_params *p);

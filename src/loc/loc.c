@@ -45,6 +45,8 @@ static const struct cb_param_desc loc_params[] = {
     CB_PARAM_F(P, "mcl", "best_gate_theta", mcl.best_gate_theta, 0.01, 4.0),
     CB_PARAM_F(P, "mcl", "switch_ratio", mcl.switch_ratio, 0.0, 1.0),
     CB_PARAM_I(P, "mcl", "switch_steps", mcl.switch_steps, 1, 1000),
+    CB_PARAM_B(P, "mcl", "switch_needs_post", mcl.switch_needs_post),
+    CB_PARAM_F(P, "mcl", "track_gain", mcl.track_gain, 0.0, 1.0),
     CB_PARAM_F(P, "mcl", "conf_decay", mcl.conf_decay, 0.0, 1.0),
     CB_PARAM_F(P, "mcl", "field_margin", mcl.field_margin, 0.0, 2.0),
     CB_PARAM_F(P, "mcl", "lines_window", mcl.lines_window, 0.0, 10.0),

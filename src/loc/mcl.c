@@ -41,6 +41,8 @@ void cb_mcl_default_params(struct cb_mcl_params *p)
     p->best_gate_theta = 0.5f;
     p->switch_ratio = 0.3f;
     p->switch_steps = 5;
+    p->switch_needs_post = 1;
+    p->track_gain = 0.5f;
     p->conf_decay = 0.995f;
     p->field_margin = 0.3f;
     p->sd_inter = 0.15f;
@@ -569,6 +571,17 @@ static int challenger_persists(struct cb_mcl *m, const struct cb_mcl_params *p, 
     return 1;
 }
 
+/* The estimate moved by track_gain of the way to the cluster's mean: the
+ * mean of the best subset wanders along the ridges of a weak geometry (three
+ * percepts in one direction, a fast turn spreading the particles) while the
+ * odometry-moved estimate does not. */
+static struct cb_pose2d track(struct cb_pose2d from, struct cb_pose2d to, float gain)
+{
+    float g = clampf(gain, 0.0f, 1.0f);
+    return cb_pose2d_make(from.x + g * (to.x - from.x), from.y + g * (to.y - from.y),
+                          cb_angle_normalize(from.theta + g * cb_angle_diff(to.theta, from.theta)));
+}
+
 void cb_mcl_estimate(struct cb_mcl *m, const struct cb_mcl_params *p, int keep_previous)
 {
     int best = 0;
@@ -587,6 +600,14 @@ void cb_mcl_estimate(struct cb_mcl *m, const struct cb_mcl_params *p, int keep_p
     int got = 0;
     if (m->valid)
         got = subset_mean(m, p, threshold, m->estimate, &mean, &conf, cov, &mass);
+    int tracked = got;
+    if (!got && keep_previous && m->valid && p->switch_needs_post) {
+        /* Lines alone (a corner of the wrong kind, the circle) support no
+         * other cluster against the estimate: it keeps its odometry. */
+        m->challenger_steps = 0;
+        m->confidence *= p->conf_decay;
+        return;
+    }
     if (!keep_previous || !got) {
         /* Hysteresis on the posterior mass, not on one particle's fit: a few
          * fresh particles that happen to fit the (ambiguous) corners better
@@ -606,10 +627,13 @@ void cb_mcl_estimate(struct cb_mcl *m, const struct cb_mcl_params *p, int keep_p
             conf = conf_b;
             memcpy(cov, cov_b, sizeof cov);
             got = 1;
+            tracked = 0;
         }
     }
     if (!got)
         return;
+    if (tracked)
+        mean = track(m->estimate, mean, p->track_gain);
     m->estimate = mean;
     m->confidence = clampf(conf, 0.0f, 1.0f);
     memcpy(m->cov, cov, sizeof cov);

@@ -560,6 +560,79 @@ static void test_estimate_moves_to_a_heavier_cluster_only_after_switch_steps(voi
     assert_near(m.estimate.y, b.y, 1e-5);
 }
 
+/* 240 particles at a (the estimate) fitting badly, 60 (the best 20 %) at b. */
+static void estimate_at_a_best_at_b(struct cb_mcl *m, const struct cb_mcl_params *p, struct cb_pose2d a,
+                                    struct cb_pose2d b)
+{
+    one_cluster(m, p, a, 0.5f);
+    for (int i = 0; i < 60; i++) {
+        m->p[i].x = b.x;
+        m->p[i].y = b.y;
+        m->p[i].theta = b.theta;
+        m->p[i].lik = 0.95f;
+    }
+    for (int i = 60; i < m->n; i++)
+        m->p[i].lik = 0.1f;
+}
+
+static void test_without_a_post_the_estimate_never_jumps_to_another_cluster(void **state)
+{
+    (void)state;
+    struct cb_mcl_params p;
+    static struct cb_mcl m;
+    const struct cb_pose2d a = cb_pose2d_make(0.5f, -0.5f, 1.6f), b = cb_pose2d_make(0.3f, -0.2f, 2.6f);
+    cb_mcl_default_params(&p);
+    assert_int_equal(p.n_particles, 300);
+    estimate_at_a_best_at_b(&m, &p, a, b);
+    for (int k = 0; k < p.switch_steps + 2; k++)
+        cb_mcl_estimate(&m, &p, 1); /* lines only: b is 1 rad off, outside the gate */
+    assert_near(m.estimate.x, a.x, 1e-6);
+    assert_near(m.estimate.y, a.y, 1e-6);
+    assert_near(m.estimate.theta, a.theta, 1e-6);
+    assert_near(m.confidence, 0.5 * pow(p.conf_decay, p.switch_steps + 2), 1e-5);
+    /* a post in view: the empty old subset lets b win at once */
+    cb_mcl_estimate(&m, &p, 0);
+    assert_near(m.estimate.x, b.x, 1e-6);
+    assert_near(m.estimate.theta, b.theta, 1e-6);
+    /* switched off: lines alone move it at once too (the old behaviour) */
+    p.switch_needs_post = 0;
+    estimate_at_a_best_at_b(&m, &p, a, b);
+    cb_mcl_estimate(&m, &p, 1);
+    assert_near(m.estimate.x, b.x, 1e-6);
+    assert_near(m.estimate.y, b.y, 1e-6);
+}
+
+static void test_while_tracking_the_estimate_closes_track_gain_of_the_gap(void **state)
+{
+    (void)state;
+    struct cb_mcl_params p;
+    static struct cb_mcl m;
+    const struct cb_pose2d a = cb_pose2d_make(2.25f, -1.19f, 3.05f), c = cb_pose2d_make(2.05f, -1.09f, -3.1f);
+    cb_mcl_default_params(&p);
+    assert_near(p.track_gain, 0.5, 1e-6);
+    one_cluster(&m, &p, c, 0.5f); /* the cluster 0.22 m and 0.133 rad (across pi) from the estimate */
+    m.estimate = a;
+    cb_mcl_estimate(&m, &p, 0);
+    assert_near(m.estimate.x, 2.15, 1e-5);
+    assert_near(m.estimate.y, -1.14, 1e-5);
+    assert_near(m.estimate.theta, 3.05 + 0.5 * (2.0 * CB_PI - 6.15), 1e-4);
+    cb_mcl_estimate(&m, &p, 0); /* three quarters of the way */
+    assert_near(m.estimate.x, 2.10, 1e-5);
+    assert_near(m.estimate.y, -1.115, 1e-5);
+    /* no smoothing with gain 1; the first estimate is taken whole */
+    p.track_gain = 1.0f;
+    m.estimate = a;
+    cb_mcl_estimate(&m, &p, 0);
+    assert_near(m.estimate.x, c.x, 1e-6);
+    p.track_gain = 0.5f;
+    one_cluster(&m, &p, c, 0.5f);
+    m.valid = 0;
+    m.estimate = a;
+    cb_mcl_estimate(&m, &p, 0);
+    assert_near(m.estimate.x, c.x, 1e-6);
+    assert_near(m.estimate.y, c.y, 1e-6);
+}
+
 static void test_a_post_seen_as_its_partner_costs_the_swap_probability(void **state)
 {
     (void)state;
@@ -606,6 +679,8 @@ int main(void)
         cmocka_unit_test(test_objects_unseen_longer_than_max_age_are_not_used),
         cmocka_unit_test(test_estimate_moves_to_a_heavier_cluster_only_after_switch_steps),
         cmocka_unit_test(test_a_post_seen_as_its_partner_costs_the_swap_probability),
+        cmocka_unit_test(test_without_a_post_the_estimate_never_jumps_to_another_cluster),
+        cmocka_unit_test(test_while_tracking_the_estimate_closes_track_gain_of_the_gap),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
