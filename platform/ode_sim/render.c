@@ -611,21 +611,36 @@ static void walls_exact(const struct render_scene *s, struct cb_vec3 c, struct c
 }
 #endif
 
+/* Along a span of L pixels whose ends see one wall at distances t0, t1 (in
+ * units of the ray), the hit's position on the wall is a ratio of linear
+ * functions of the pixel; the straight line between the exact ends is off
+ * by about L e / 4 px at the middle, e = |t1 - t0| / t. At e < 1/16 a
+ * 16-pixel span is off by under a quarter pixel (panel joints and shading
+ * steps move by that); it was 0.01, which sent every wall seen more than
+ * ~10 deg off square to the exact path (half the room's cost in a match). */
+#define WALL_LERP 0.0625f
+
 /* Room pixels [i0, i1) of a row whose rays are a + i b and do not land on
  * the carpet or the floor (room[] flags them): the wall hit interpolated
  * between exact ends when both ends see the same wall from about the same
- * distance, else exact per pixel. */
+ * distance (WALL_LERP), else exact per pixel. */
 static void room_span(const struct render_scene *s, struct cb_vec3 c, struct cb_vec3 a, struct cb_vec3 b, int i0,
                       int i1, const uint8_t *room, int all, uint16_t *crow)
 {
     struct wall_hit h0 = wall_at(s, c, a.x + (float)i0 * b.x, a.y + (float)i0 * b.y, a.z + (float)i0 * b.z);
     struct wall_hit h1 = wall_at(s, c, a.x + (float)(i1 - 1) * b.x, a.y + (float)(i1 - 1) * b.y,
                                  a.z + (float)(i1 - 1) * b.z);
-    if (i1 - i0 > 1 && h0.wall == h1.wall && fabsf(h1.t - h0.t) < 0.01f * min2f(h0.t, h1.t)) {
+    if (i1 - i0 > 1 && h0.wall == h1.wall && fabsf(h1.t - h0.t) < WALL_LERP * min2f(h0.t, h1.t)) {
         float k = 1.0f / (float)(i1 - 1 - i0);
         float da = (h1.along - h0.along) * k, dz = (h1.z - h0.z) * k;
         float lo = min2f(h0.along, h1.along), hi = max2f(h0.along, h1.along);
         float zlo = min2f(h0.z, h1.z), zhi = max2f(h0.z, h1.z);
+        if (zlo > s->wall_height) { /* all ceiling */
+            for (int i = i0; i < i1; i++)
+                if (all || room[i - i0])
+                    crow[i] = RENDER_CODE(RENDER_MAT_CEILING, 0);
+            return;
+        }
         if (zlo >= 0.08f && zhi <= s->wall_height && (h0.wall != 1 || hi < 0.9f || lo > 2.8f)) {
             /* plain wall all along: panels in Q16 panel widths, shading in Q16 levels */
             int32_t pq = (int32_t)((h0.along * (1.0f / 1.2f) + 64.0f) * 65536.0f);
@@ -842,6 +857,21 @@ static int ground_exact4(const struct render_scene *s, const struct ground_const
 }
 #endif
 
+/* How many of pixels [i0, i1) of a row solids cover (oid != 0). */
+static int span_solids(const uint8_t *oid, int i0, int i1)
+{
+#if defined(__SSE2__) && !defined(RENDER_NO_SIMD)
+    if (i1 - i0 == 16) {
+        __m128i z = _mm_cmpeq_epi8(_mm_loadu_si128((const __m128i *)(oid + i0)), _mm_setzero_si128());
+        return 16 - __builtin_popcount((unsigned)_mm_movemask_epi8(z));
+    }
+#endif
+    int n = 0;
+    for (int i = i0; i < i1; i++)
+        n += oid[i] != 0;
+    return n;
+}
+
 static void draw_ground(const struct render_scene *s, const struct render_camera *c, const struct ray_rows *rr,
                         struct render_frame *out)
 {
@@ -868,10 +898,12 @@ static void draw_ground(const struct render_scene *s, const struct render_camera
         g.f0[k] = (float)i0, g.f1[k] = (float)(i1 - 1), g.fn[k] = (float)(i1 - 1 - i0);
         g.wide[k] = i1 - i0 > 1 ? -1 : 0;
     }
+    uint16_t under[RENDER_MAX_WIDTH]; /* a span's ground where solids cover part of it */
     for (int j = 0; j < h; j++) {
         struct cb_vec3 a = cb_vec3_add(rr->a0, cb_vec3_scale(rr->dj, (float)j));
-        uint16_t *crow = out->code + (size_t)j * (size_t)w;
-        memset(out->oid + (size_t)j * (size_t)w, 0, (size_t)w);
+        uint16_t *const row_code = out->code + (size_t)j * (size_t)w;
+        const uint8_t *oid = out->oid + (size_t)j * (size_t)w;
+        int s_lo = out->solid_lo[j], s_hi = out->solid_hi[j];
         float bx = rr->b.x, by = rr->b.y, bz = rr->b.z;
         /* Spans of 16 pixels: where the ray's dz changes by under 1 % along a
          * span, the ground point is interpolated linearly between its exact
@@ -880,77 +912,96 @@ static void draw_ground(const struct render_scene *s, const struct render_camera
         spans_setup(&g, a, rr->b, kz, ox, oy);
         for (int i0 = 0, sp = 0; i0 < w; i0 += 16, sp++) {
             int i1 = i0 + 16 < w ? i0 + 16 : w;
-            uint8_t room[16];
-            int n_room = 0;
-            if (g.mode[sp] == 2) {
-                memset(room, 1, sizeof room);
-                room_span(s, cam, a, rr->b, i0, i1, room, 1, crow);
-                continue;
+            /* Solids were drawn first: a span they cover is skipped, one they
+             * cover in part is drawn aside and merged where they are not. */
+            uint16_t *crow = row_code;
+            int part = 0;
+            if (i1 > s_lo && i0 < s_hi) {
+                int n_solid = span_solids(oid, i0, i1);
+                if (n_solid == i1 - i0)
+                    continue;
+                if (n_solid) {
+                    crow = under;
+                    part = 1;
+                }
             }
-            if (g.mode[sp] == 1) {
-                float fx = g.fx[sp], fy = g.fy[sp], sx = g.sx[sp], sy = g.sy[sp];
-                int32_t idx[16], ok[16];
-                if (ground_texels(fx, fy, sx, sy, i1 - i0, s->tex_w, s->tex_h, idx, ok)) {
-                    /* all on the carpet: no room pixels */
-                    int k = 0, n = i1 - i0;
-                    for (; k + 4 <= n; k += 4) {
-                        crow[i0 + k] = s->tex_code[s->tex[idx[k]]];
-                        crow[i0 + k + 1] = s->tex_code[s->tex[idx[k + 1]]];
-                        crow[i0 + k + 2] = s->tex_code[s->tex[idx[k + 2]]];
-                        crow[i0 + k + 3] = s->tex_code[s->tex[idx[k + 3]]];
-                    }
-                    for (; k < n; k++)
-                        crow[i0 + k] = s->tex_code[s->tex[idx[k]]];
+            do { /* one span; a continue here ends it */
+                uint8_t room[16];
+                int n_room = 0;
+                if (g.mode[sp] == 2) {
+                    memset(room, 1, sizeof room);
+                    room_span(s, cam, a, rr->b, i0, i1, room, 1, crow);
                     continue;
                 }
-                for (int i = i0; i < i1; i++) {
-                    room[i - i0] = 0;
-                    if (ok[i - i0]) {
-                        unsigned tex = s->tex[idx[i - i0]];
-                        crow[i] = s->tex_code[tex];
+                if (g.mode[sp] == 1) {
+                    float fx = g.fx[sp], fy = g.fy[sp], sx = g.sx[sp], sy = g.sy[sp];
+                    int32_t idx[16], ok[16];
+                    if (ground_texels(fx, fy, sx, sy, i1 - i0, s->tex_w, s->tex_h, idx, ok)) {
+                        /* all on the carpet: no room pixels */
+                        int k = 0, n = i1 - i0;
+                        for (; k + 4 <= n; k += 4) {
+                            crow[i0 + k] = s->tex_code[s->tex[idx[k]]];
+                            crow[i0 + k + 1] = s->tex_code[s->tex[idx[k + 1]]];
+                            crow[i0 + k + 2] = s->tex_code[s->tex[idx[k + 2]]];
+                            crow[i0 + k + 3] = s->tex_code[s->tex[idx[k + 3]]];
+                        }
+                        for (; k < n; k++)
+                            crow[i0 + k] = s->tex_code[s->tex[idx[k]]];
                         continue;
                     }
-                    float gx = fx + (float)(i - i0) * sx, gy = fy + (float)(i - i0) * sy;
-                    if (gx > rx0 && gx < rx1 && gy > ry0 && gy < ry1) {
-                        crow[i] = RENDER_CODE(RENDER_MAT_FLOOR, 0);
-                    } else {
+                    for (int i = i0; i < i1; i++) {
+                        room[i - i0] = 0;
+                        if (ok[i - i0]) {
+                            unsigned tex = s->tex[idx[i - i0]];
+                            crow[i] = s->tex_code[tex];
+                            continue;
+                        }
+                        float gx = fx + (float)(i - i0) * sx, gy = fy + (float)(i - i0) * sy;
+                        if (gx > rx0 && gx < rx1 && gy > ry0 && gy < ry1) {
+                            crow[i] = RENDER_CODE(RENDER_MAT_FLOOR, 0);
+                        } else {
+                            room[i - i0] = 1;
+                            n_room++;
+                        }
+                    }
+                } else {
+                    int i = i0;
+#if defined(__SSE2__) && !defined(RENDER_NO_SIMD)
+                    for (; i + 4 <= i1; i += 4)
+                        n_room += ground_exact4(s, &gx, a, rr->b, i, crow, room + (i - i0));
+#endif
+                    for (; i < i1; i++) {
+                        float dx = a.x + (float)i * bx, dy = a.y + (float)i * by, dz = a.z + (float)i * bz;
+                        room[i - i0] = 0;
+                        if (dz < 0.0f) {
+                            float t = kz / dz; /* texels per unit of d */
+                            float fx = ox + t * dx, fy = oy + t * dy;
+                            /* Compared as floats first: near the horizon t is huge
+                             * and fx, fy need not fit an int. */
+                            int near = fx > -1.0f && fx < twf && fy > -1.0f && fy < thf;
+                            unsigned ix = near ? (unsigned)((int)(fx + 1.0f) - 1) : tw;
+                            unsigned iy = near ? (unsigned)((int)(fy + 1.0f) - 1) : th;
+                            if (ix < tw && iy < th) {
+                                unsigned tex = s->tex[iy * RENDER_TEX_MAX_W + ix];
+                                crow[i] = s->tex_code[tex];
+                                continue;
+                            }
+                            if (fx > rx0 && fx < rx1 && fy > ry0 && fy < ry1) {
+                                crow[i] = RENDER_CODE(RENDER_MAT_FLOOR, 0);
+                                continue;
+                            }
+                        }
                         room[i - i0] = 1;
                         n_room++;
                     }
                 }
-            } else {
-                int i = i0;
-#if defined(__SSE2__) && !defined(RENDER_NO_SIMD)
-                for (; i + 4 <= i1; i += 4)
-                    n_room += ground_exact4(s, &gx, a, rr->b, i, crow, room + (i - i0));
-#endif
-                for (; i < i1; i++) {
-                    float dx = a.x + (float)i * bx, dy = a.y + (float)i * by, dz = a.z + (float)i * bz;
-                    room[i - i0] = 0;
-                    if (dz < 0.0f) {
-                        float t = kz / dz; /* texels per unit of d */
-                        float fx = ox + t * dx, fy = oy + t * dy;
-                        /* Compared as floats first: near the horizon t is huge
-                         * and fx, fy need not fit an int. */
-                        int near = fx > -1.0f && fx < twf && fy > -1.0f && fy < thf;
-                        unsigned ix = near ? (unsigned)((int)(fx + 1.0f) - 1) : tw;
-                        unsigned iy = near ? (unsigned)((int)(fy + 1.0f) - 1) : th;
-                        if (ix < tw && iy < th) {
-                            unsigned tex = s->tex[iy * RENDER_TEX_MAX_W + ix];
-                            crow[i] = s->tex_code[tex];
-                            continue;
-                        }
-                        if (fx > rx0 && fx < rx1 && fy > ry0 && fy < ry1) {
-                            crow[i] = RENDER_CODE(RENDER_MAT_FLOOR, 0);
-                            continue;
-                        }
-                    }
-                    room[i - i0] = 1;
-                    n_room++;
-                }
-            }
-            if (n_room)
-                room_span(s, cam, a, rr->b, i0, i1, room, n_room == i1 - i0, crow);
+                if (n_room)
+                    room_span(s, cam, a, rr->b, i0, i1, room, n_room == i1 - i0, crow);
+            } while (0);
+            if (part)
+                for (int i = i0; i < i1; i++)
+                    if (!oid[i])
+                        row_code[i] = under[i];
         }
     }
 }
@@ -1112,6 +1163,119 @@ static void rows_whole(const struct render_camera *c, struct prim_rows *pr)
         pr->lo[j] = 0, pr->hi[j] = c->width;
 }
 
+#if defined(__SSE2__) && !defined(RENDER_NO_SIMD)
+/* A solid's per-frame constants in its own frame (draw_prims). */
+struct prim_consts {
+    int kind, faces, fax[3], fb1[3], fb2[3];
+    float fpl[3], fnum[3], fo1[3], fo2[3], fs1[3], fs2[3];
+    uint16_t fcode[3];
+    struct cb_vec3 o, lw;
+    float r, cc, oo, hl, zc, ncap, half_shade;
+    int cap, mat;
+};
+
+static inline __m128 sel_ps(__m128 m, __m128 a, __m128 b)
+{
+    return _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b));
+}
+
+/* draw_prims' per-pixel ray test for the four rays d = al + (i + k) bl, k =
+ * 0..3: the same IEEE float operations in the same order as the C code
+ * there, so the same hits, distances and codes. Returns the hit lanes' bits. */
+static int prim_hit4(const struct prim_consts *p, struct cb_vec3 al, struct cb_vec3 bl, int i, float t4[4],
+                     uint16_t code4[4])
+{
+    const __m128 fi = _mm_add_ps(_mm_set1_ps((float)i), _mm_set_ps(3.0f, 2.0f, 1.0f, 0.0f)); /* exact */
+    const __m128 dx = _mm_add_ps(_mm_set1_ps(al.x), _mm_mul_ps(fi, _mm_set1_ps(bl.x)));
+    const __m128 dy = _mm_add_ps(_mm_set1_ps(al.y), _mm_mul_ps(fi, _mm_set1_ps(bl.y)));
+    const __m128 dz = _mm_add_ps(_mm_set1_ps(al.z), _mm_mul_ps(fi, _mm_set1_ps(bl.z)));
+    const __m128 zero = _mm_setzero_ps(), sign = _mm_set1_ps(-0.0f);
+    const __m128 ox = _mm_set1_ps(p->o.x), oy = _mm_set1_ps(p->o.y), oz = _mm_set1_ps(p->o.z);
+    __m128 t = _mm_set1_ps(-1.0f);
+    int hit;
+    if (p->kind == RENDER_PRIM_BOX) {
+        const __m128 dc[3] = {dx, dy, dz};
+        __m128 found = zero;
+        __m128i code = _mm_setzero_si128();
+        for (int f = 0; f < p->faces; f++) {
+            __m128 da = dc[p->fax[f]];
+            __m128 away = _mm_cmpge_ps(_mm_mul_ps(da, _mm_set1_ps(p->fpl[f])), zero);
+            __m128 tf = _mm_div_ps(_mm_set1_ps(p->fnum[f]), da);
+            __m128 e1 = _mm_andnot_ps(sign, _mm_add_ps(_mm_set1_ps(p->fo1[f]), _mm_mul_ps(tf, dc[p->fb1[f]])));
+            __m128 e2 = _mm_andnot_ps(sign, _mm_add_ps(_mm_set1_ps(p->fo2[f]), _mm_mul_ps(tf, dc[p->fb2[f]])));
+            __m128 in = _mm_and_ps(_mm_cmple_ps(e1, _mm_set1_ps(p->fs1[f])), _mm_cmple_ps(e2, _mm_set1_ps(p->fs2[f])));
+            __m128 take = _mm_andnot_ps(found, _mm_andnot_ps(away, in)); /* the first face met */
+            t = sel_ps(take, tf, t);
+            code = _mm_or_si128(_mm_andnot_si128(_mm_castps_si128(take), code),
+                                _mm_and_si128(_mm_castps_si128(take), _mm_set1_epi32(p->fcode[f])));
+            found = _mm_or_ps(found, take);
+        }
+        hit = _mm_movemask_ps(_mm_cmpgt_ps(t, zero));
+        if (!hit)
+            return 0;
+        int32_t cv[4];
+        _mm_storeu_si128((__m128i *)cv, code);
+        for (int k = 0; k < 4; k++)
+            code4[k] = (uint16_t)cv[k];
+        _mm_storeu_ps(t4, t);
+        return hit;
+    }
+    __m128 nx = zero, ny = zero, nz = zero;
+    if (p->kind == RENDER_PRIM_CYLINDER) {
+        const __m128 r = _mm_set1_ps(p->r), hl = _mm_set1_ps(p->hl), tiny = _mm_set1_ps(1e-12f);
+        __m128 A = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy));
+        __m128 B = _mm_add_ps(_mm_mul_ps(ox, dx), _mm_mul_ps(oy, dy));
+        __m128 disc = _mm_sub_ps(_mm_mul_ps(B, B), _mm_mul_ps(A, _mm_set1_ps(p->cc)));
+        __m128 gone = _mm_cmplt_ps(disc, zero); /* misses the infinite cylinder */
+        if (_mm_movemask_ps(gone) == 0xf)
+            return 0;
+        __m128 ts = _mm_div_ps(_mm_sub_ps(_mm_xor_ps(B, sign), _mm_sqrt_ps(disc)), A);
+        __m128 z = _mm_add_ps(oz, _mm_mul_ps(ts, dz));
+        __m128 side = _mm_and_ps(_mm_cmpgt_ps(A, tiny),
+                                 _mm_and_ps(_mm_cmpgt_ps(ts, zero), _mm_cmple_ps(_mm_andnot_ps(sign, z), hl)));
+        t = sel_ps(side, ts, t);
+        nx = _mm_and_ps(side, _mm_div_ps(_mm_add_ps(ox, _mm_mul_ps(ts, dx)), r));
+        ny = _mm_and_ps(side, _mm_div_ps(_mm_add_ps(oy, _mm_mul_ps(ts, dy)), r));
+        if (p->cap) {
+            __m128 tc = _mm_div_ps(_mm_sub_ps(_mm_set1_ps(p->zc), oz), dz);
+            __m128 x = _mm_add_ps(ox, _mm_mul_ps(tc, dx)), y = _mm_add_ps(oy, _mm_mul_ps(tc, dy));
+            __m128 on = _mm_and_ps(_mm_cmpgt_ps(_mm_andnot_ps(sign, dz), tiny), _mm_cmpgt_ps(tc, zero));
+            on = _mm_and_ps(on, _mm_cmple_ps(_mm_add_ps(_mm_mul_ps(x, x), _mm_mul_ps(y, y)), _mm_mul_ps(r, r)));
+            on = _mm_and_ps(on, _mm_or_ps(_mm_cmplt_ps(t, zero), _mm_cmplt_ps(tc, t)));
+            t = sel_ps(on, tc, t);
+            nx = _mm_andnot_ps(on, nx), ny = _mm_andnot_ps(on, ny);
+            nz = _mm_and_ps(on, _mm_set1_ps(p->ncap));
+        }
+        hit = _mm_movemask_ps(_mm_andnot_ps(gone, _mm_cmpgt_ps(t, zero)));
+    } else {
+        __m128 A = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
+        __m128 B = _mm_add_ps(_mm_add_ps(_mm_mul_ps(ox, dx), _mm_mul_ps(oy, dy)), _mm_mul_ps(oz, dz));
+        __m128 disc = _mm_sub_ps(_mm_mul_ps(B, B), _mm_mul_ps(A, _mm_set1_ps(p->oo)));
+        if (p->oo <= 0.0f)
+            return 0;
+        hit = _mm_movemask_ps(_mm_andnot_ps(_mm_or_ps(_mm_cmplt_ps(disc, zero), _mm_cmpge_ps(B, zero)),
+                                            _mm_castsi128_ps(_mm_set1_epi32(-1))));
+        if (!hit)
+            return 0;
+        t = _mm_div_ps(_mm_sub_ps(_mm_xor_ps(B, sign), _mm_sqrt_ps(disc)), A);
+        __m128 ir = _mm_set1_ps(1.0f / p->r);
+        nx = _mm_mul_ps(_mm_add_ps(ox, _mm_mul_ps(t, dx)), ir);
+        ny = _mm_mul_ps(_mm_add_ps(oy, _mm_mul_ps(t, dy)), ir);
+        nz = _mm_mul_ps(_mm_add_ps(oz, _mm_mul_ps(t, dz)), ir);
+    }
+    if (!hit)
+        return 0;
+    __m128 dot = _mm_add_ps(_mm_add_ps(_mm_mul_ps(nx, _mm_set1_ps(p->lw.x)), _mm_mul_ps(ny, _mm_set1_ps(p->lw.y))),
+                            _mm_mul_ps(nz, _mm_set1_ps(p->lw.z)));
+    int32_t sh[4];
+    _mm_storeu_si128((__m128i *)sh, _mm_cvttps_epi32(_mm_mul_ps(_mm_set1_ps(p->half_shade), dot)));
+    for (int k = 0; k < 4; k++)
+        code4[k] = RENDER_CODE(p->mat, sh[k]);
+    _mm_storeu_ps(t4, t);
+    return hit;
+}
+#endif
+
 static void draw_prims(const struct render_scene *s, const struct render_camera *c, const struct ray_rows *rr,
                        struct render_frame *out, struct render_boxes *ob, int exhaustive)
 {
@@ -1178,6 +1342,15 @@ static void draw_prims(const struct render_scene *s, const struct render_camera 
         int cap = fabsf(o.z) > hl;
         float zc = o.z > 0.0f ? hl : -hl, ncap = o.z > 0.0f ? 1.0f : -1.0f;
         const int kind = p->kind;
+#if defined(__SSE2__) && !defined(RENDER_NO_SIMD)
+        struct prim_consts pc;
+        pc.kind = kind, pc.faces = faces, pc.o = o, pc.lw = lw, pc.r = r, pc.cc = cc, pc.oo = oo, pc.hl = hl;
+        pc.zc = zc, pc.ncap = ncap, pc.half_shade = half_shade, pc.cap = cap, pc.mat = mat;
+        for (int f = 0; f < 3; f++) {
+            pc.fax[f] = fax[f], pc.fb1[f] = fb1[f], pc.fb2[f] = fb2[f], pc.fpl[f] = fpl[f], pc.fnum[f] = fnum[f];
+            pc.fo1[f] = fo1[f], pc.fo2[f] = fo2[f], pc.fs1[f] = fs1[f], pc.fs2[f] = fs2[f], pc.fcode[f] = fcode[f];
+        }
+#endif
         for (int j = j0; j < j1; j++) {
             int i0 = pr.lo[j], i1 = pr.hi[j];
             if (i0 >= i1)
@@ -1185,7 +1358,33 @@ static void draw_prims(const struct render_scene *s, const struct render_camera 
             struct cb_vec3 al = mul_t(R, cb_vec3_add(rr->a0, cb_vec3_scale(rr->dj, (float)j)));
             size_t row = (size_t)j * (size_t)w;
             int in = 0; /* solids are convex: their pixels in a row are one run */
-            for (int i = i0; i < i1; i++) {
+            int run0 = i1, run1 = i0; /* the run's pixels drawn */
+            int i = i0;
+#if defined(__SSE2__) && !defined(RENDER_NO_SIMD)
+            /* four rays at a time, then taken in order as the loop below does */
+            for (; i + 4 <= i1; i += 4) {
+                float t4[4];
+                uint16_t c4[4];
+                int m = prim_hit4(&pc, al, bl, i, t4, c4);
+                for (int k = 0; k < 4; k++) {
+                    if (!(m >> k & 1)) {
+                        if (in)
+                            goto row_done; /* past the run */
+                        continue;
+                    }
+                    in = 1;
+                    size_t px = row + (size_t)(i + k);
+                    if (out->oid[px] && out->depth[px] <= t4[k])
+                        continue;
+                    out->oid[px] = id;
+                    out->depth[px] = t4[k];
+                    out->code[px] = c4[k];
+                    run0 = i + k < run0 ? i + k : run0;
+                    run1 = i + k + 1;
+                }
+            }
+#endif
+            for (; i < i1; i++) {
                 /* the ray of pixel i, whatever span it is tested in */
                 struct cb_vec3 d = {al.x + (float)i * bl.x, al.y + (float)i * bl.y, al.z + (float)i * bl.z};
                 float t;
@@ -1251,14 +1450,23 @@ static void draw_prims(const struct render_scene *s, const struct render_camera 
                 out->oid[px] = id;
                 out->depth[px] = t;
                 out->code[px] = code;
-                hit_i0 = i < hit_i0 ? i : hit_i0;
-                hit_i1 = i + 1 > hit_i1 ? i + 1 : hit_i1;
-                hit_j0 = j < hit_j0 ? j : hit_j0;
-                hit_j1 = j + 1;
+                run0 = i < run0 ? i : run0;
+                run1 = i + 1;
                 continue;
             miss:
                 if (in)
                     break; /* past the run */
+            }
+#if defined(__SSE2__) && !defined(RENDER_NO_SIMD)
+        row_done:
+#endif
+            if (run0 < run1) {
+                hit_i0 = run0 < hit_i0 ? run0 : hit_i0;
+                hit_i1 = run1 > hit_i1 ? run1 : hit_i1;
+                hit_j0 = j < hit_j0 ? j : hit_j0;
+                hit_j1 = j + 1;
+                out->solid_lo[j] = (int16_t)(run0 < out->solid_lo[j] ? run0 : out->solid_lo[j]);
+                out->solid_hi[j] = (int16_t)(run1 > out->solid_hi[j] ? run1 : out->solid_hi[j]);
             }
         }
         if (hit_i1 > 0) {
@@ -1578,8 +1786,13 @@ int render_frame_render(struct renderer *r, const struct render_scene *s, const 
 
     struct ray_rows rr;
     make_rays(c, &rr);
-    draw_ground(s, c, &rr, out);
+    /* Solids first, then the ground and the room only where no solid is. */
+    for (int j = 0; j < h; j++) {
+        memset(out->oid + (size_t)j * (size_t)w, 0, (size_t)w); /* by rows: vector stores, not rep stosb */
+        out->solid_lo[j] = (int16_t)w, out->solid_hi[j] = 0;
+    }
     draw_prims(s, c, &rr, out, &r->boxes, r->exhaustive);
+    draw_ground(s, c, &rr, out);
 
     /* Materials -> Y, U, V with illumination, colour temperature and vignetting. */
     struct render_shade *L = &r->luts;

@@ -245,6 +245,8 @@ struct render_frame {
     uint16_t code[RENDER_MAX_PIXELS];     /* RENDER_CODE(material, luma shading) per pixel */
     uint8_t oid[RENDER_MAX_PIXELS];       /* object + 1 per pixel, 0: carpet or room */
     float depth[RENDER_MAX_PIXELS];       /* distance along the ray where oid != 0 */
+    int16_t solid_lo[RENDER_MAX_HEIGHT];  /* px: row j's solid pixels lie in [solid_lo, solid_hi) */
+    int16_t solid_hi[RENDER_MAX_HEIGHT];
     uint8_t plane[3][RENDER_MAX_PIXELS];  /* Y, U, V before noise */
 };
 
