@@ -619,6 +619,7 @@ static void walls_exact(const struct render_scene *s, struct cb_vec3 c, struct c
  * steps move by that); it was 0.01, which sent every wall seen more than
  * ~10 deg off square to the exact path (half the room's cost in a match). */
 #define WALL_LERP 0.0625f
+#define SPAN_LERP 0.0625f /* the same bound for the ground: dz's relative change along a span */
 
 /* Room pixels [i0, i1) of a row whose rays are a + i b and do not land on
  * the carpet or the floor (room[] flags them): the wall hit interpolated
@@ -722,6 +723,50 @@ static int ground_texels(float fx, float fy, float sx, float sy, int n, int tw, 
     return all;
 }
 
+/* The codes of n (<= 16) ground points fx + k sx, fy + k sy (texels) when
+ * both ends, so all n, are on the texture: ground_texels' texels (the same
+ * float operations; its column (int)(g + 1) is monotonic in k, so the ends
+ * bound every point) without its per-point tests, one lookup per pixel.
+ * Returns 0, drawing nothing, when an end is off the texture. */
+static int ground_inside(const struct render_scene *s, float fx, float fy, float sx, float sy, int n, uint16_t *crow)
+{
+    float kn = (float)(n - 1);
+    float ex = fx + kn * sx, ey = fy + kn * sy;
+    /* off when an end's g is at or below -1 (ground_texels' guard), else by its column */
+    if (!(fx > -1.0f && fy > -1.0f && ex > -1.0f && ey > -1.0f && fx < (float)s->tex_w && ex < (float)s->tex_w &&
+          fy < (float)s->tex_h && ey < (float)s->tex_h))
+        return 0;
+    int32_t c0 = (int32_t)(fx + 1.0f), c1 = (int32_t)(ex + 1.0f), r0 = (int32_t)(fy + 1.0f), r1 = (int32_t)(ey + 1.0f);
+    if (c0 < 1 || c1 < 1 || r0 < 1 || r1 < 1 || c0 > s->tex_w || c1 > s->tex_w || r0 > s->tex_h || r1 > s->tex_h)
+        return 0;
+    const uint8_t *tex = s->tex;
+    const uint16_t *code = s->tex_code;
+    int k = 0;
+#if defined(__SSE2__) && !defined(RENDER_NO_SIMD)
+    const __m128 one = _mm_set1_ps(1.0f), four = _mm_set1_ps(4.0f);
+    const __m128 vfx = _mm_set1_ps(fx), vfy = _mm_set1_ps(fy), vsx = _mm_set1_ps(sx), vsy = _mm_set1_ps(sy);
+    const __m128i mw = _mm_set1_epi32((RENDER_TEX_MAX_W << 16) | 1), base = _mm_set1_epi32(RENDER_TEX_MAX_W + 1);
+    __m128 k0 = _mm_set_ps(3.0f, 2.0f, 1.0f, 0.0f);
+    for (; k + 4 <= n; k += 4, k0 = _mm_add_ps(k0, four)) {
+        __m128i cx = _mm_cvttps_epi32(_mm_add_ps(_mm_add_ps(vfx, _mm_mul_ps(k0, vsx)), one));
+        __m128i cy = _mm_cvttps_epi32(_mm_add_ps(_mm_add_ps(vfy, _mm_mul_ps(k0, vsy)), one));
+        /* columns and rows fit 16 bits: (cx, cy) pairs times (1, RENDER_TEX_MAX_W) */
+        __m128i xy = _mm_or_si128(cx, _mm_slli_epi32(cy, 16));
+        int32_t idx[4];
+        _mm_storeu_si128((__m128i *)idx, _mm_sub_epi32(_mm_madd_epi16(xy, mw), base));
+        crow[k] = code[tex[idx[0]]];
+        crow[k + 1] = code[tex[idx[1]]];
+        crow[k + 2] = code[tex[idx[2]]];
+        crow[k + 3] = code[tex[idx[3]]];
+    }
+#endif
+    for (; k < n; k++) {
+        int32_t ix = (int32_t)(fx + (float)k * sx + 1.0f) - 1, iy = (int32_t)(fy + (float)k * sy + 1.0f) - 1;
+        crow[k] = code[tex[iy * RENDER_TEX_MAX_W + ix]];
+    }
+    return 1;
+}
+
 /* The 16-pixel spans of a row: [16 k, min(16 k + 16, w)). */
 #define GROUND_MAX_SPANS ((RENDER_MAX_WIDTH + 15) / 16 + 3)
 struct ground_spans {
@@ -744,7 +789,7 @@ static void span_setup(struct ground_spans *g, int k, struct cb_vec3 a, struct c
     g->mode[k] = 0;
     if (dz0 >= 0.0f && dz1 >= 0.0f) {
         g->mode[k] = 2;
-    } else if (dz0 < 0.0f && dz1 < 0.0f && fabsf(dz1 - dz0) < 0.01f * min2f(-dz0, -dz1) && g->wide[k]) {
+    } else if (dz0 < 0.0f && dz1 < 0.0f && fabsf(dz1 - dz0) < SPAN_LERP * min2f(-dz0, -dz1) && g->wide[k]) {
         float t0 = kz / dz0, t1 = kz / dz1;
         float fx = ox + t0 * (a.x + f0 * b.x), fy = oy + t0 * (a.y + f0 * b.y);
         float fx1 = ox + t1 * (a.x + f1 * b.x), fy1 = oy + t1 * (a.y + f1 * b.y);
@@ -762,7 +807,7 @@ static void spans_setup(struct ground_spans *g, struct cb_vec3 a, struct cb_vec3
     const __m128 ax = _mm_set1_ps(a.x), ay = _mm_set1_ps(a.y), az = _mm_set1_ps(a.z);
     const __m128 bx = _mm_set1_ps(b.x), by = _mm_set1_ps(b.y), bz = _mm_set1_ps(b.z);
     const __m128 vkz = _mm_set1_ps(kz), vox = _mm_set1_ps(ox), voy = _mm_set1_ps(oy), zero = _mm_setzero_ps();
-    const __m128 pct = _mm_set1_ps(0.01f), sign = _mm_set1_ps(-0.0f);
+    const __m128 pct = _mm_set1_ps(SPAN_LERP), sign = _mm_set1_ps(-0.0f);
     const __m128i one = _mm_set1_epi32(1), two = _mm_set1_epi32(2);
     for (; k + 4 <= g->n; k += 4) {
         __m128 f0 = _mm_loadu_ps(g->f0 + k), f1 = _mm_loadu_ps(g->f1 + k);
@@ -863,7 +908,11 @@ static int span_solids(const uint8_t *oid, int i0, int i1)
 #if defined(__SSE2__) && !defined(RENDER_NO_SIMD)
     if (i1 - i0 == 16) {
         __m128i z = _mm_cmpeq_epi8(_mm_loadu_si128((const __m128i *)(oid + i0)), _mm_setzero_si128());
-        return 16 - __builtin_popcount((unsigned)_mm_movemask_epi8(z));
+        unsigned m = (unsigned)_mm_movemask_epi8(z); /* the free pixels; popcount without POPCNT: */
+        m = m - ((m >> 1) & 0x5555u);
+        m = (m & 0x3333u) + ((m >> 2) & 0x3333u);
+        m = (m + (m >> 4)) & 0x0f0fu;
+        return 16 - (int)((m + (m >> 8)) & 0x1fu);
     }
 #endif
     int n = 0;
@@ -905,10 +954,11 @@ static void draw_ground(const struct render_scene *s, const struct render_camera
         const uint8_t *oid = out->oid + (size_t)j * (size_t)w;
         int s_lo = out->solid_lo[j], s_hi = out->solid_hi[j];
         float bx = rr->b.x, by = rr->b.y, bz = rr->b.z;
-        /* Spans of 16 pixels: where the ray's dz changes by under 1 % along a
-         * span, the ground point is interpolated linearly between its exact
-         * ends (off by under 1e-4 of the span's length on the ground);
-         * elsewhere (near a tilted horizon) every pixel is exact. */
+        /* Spans of 16 pixels: where the ray's dz changes by under 1/16 along
+         * a span (SPAN_LERP), the ground point is interpolated linearly
+         * between its exact ends (off by under 1/4 px, as the walls, see
+         * WALL_LERP; it was 1/100); elsewhere (near a tilted horizon) every
+         * pixel is exact. */
         spans_setup(&g, a, rr->b, kz, ox, oy);
         for (int i0 = 0, sp = 0; i0 < w; i0 += 16, sp++) {
             int i1 = i0 + 16 < w ? i0 + 16 : w;
@@ -935,6 +985,8 @@ static void draw_ground(const struct render_scene *s, const struct render_camera
                 }
                 if (g.mode[sp] == 1) {
                     float fx = g.fx[sp], fy = g.fy[sp], sx = g.sx[sp], sy = g.sy[sp];
+                    if (ground_inside(s, fx, fy, sx, sy, i1 - i0, crow + i0))
+                        continue; /* all on the carpet */
                     int32_t idx[16], ok[16];
                     if (ground_texels(fx, fy, sx, sy, i1 - i0, s->tex_w, s->tex_h, idx, ok)) {
                         /* all on the carpet: no room pixels */
@@ -1366,22 +1418,29 @@ static void draw_prims(const struct render_scene *s, const struct render_camera 
                 float t4[4];
                 uint16_t c4[4];
                 int m = prim_hit4(&pc, al, bl, i, t4, c4);
-                for (int k = 0; k < 4; k++) {
-                    if (!(m >> k & 1)) {
-                        if (in)
-                            goto row_done; /* past the run */
+                if (!m) {
+                    if (in)
+                        goto row_done; /* past the run */
+                    continue;
+                }
+                /* the run's lanes: from the first hit (or lane 0 inside the run) to the next miss */
+                int k0 = in ? 0 : __builtin_ctz((unsigned)m);
+                int n = __builtin_ctz(~((unsigned)m >> k0));
+                if (n == 0)
+                    goto row_done;
+                in = 1;
+                size_t px = row + (size_t)i;
+                for (int k = k0; k < k0 + n; k++) {
+                    if (out->oid[px + (size_t)k] && out->depth[px + (size_t)k] <= t4[k])
                         continue;
-                    }
-                    in = 1;
-                    size_t px = row + (size_t)(i + k);
-                    if (out->oid[px] && out->depth[px] <= t4[k])
-                        continue;
-                    out->oid[px] = id;
-                    out->depth[px] = t4[k];
-                    out->code[px] = c4[k];
+                    out->oid[px + (size_t)k] = id;
+                    out->depth[px + (size_t)k] = t4[k];
+                    out->code[px + (size_t)k] = c4[k];
                     run0 = i + k < run0 ? i + k : run0;
                     run1 = i + k + 1;
                 }
+                if (k0 + n < 4)
+                    goto row_done; /* a miss after the run */
             }
 #endif
             for (; i < i1; i++) {
