@@ -1180,16 +1180,18 @@ static int prim_rows(const struct render_prim *p, const struct render_camera *c,
     /* wholly beside, above or below the image (the margins as in the rows) */
     if (umax < -2.0f || umin > (float)w + 2.0f || vmax < -2.0f || vmin > (float)h + 2.0f)
         return 0;
+    /* rows_add_segment's rows for the whole extent: no segment reaches beyond them */
+    int jr0 = (int)clampf(ceilf(vmin - 1.5f), 0.0f, (float)h), jr1 = (int)clampf(floorf(vmax + 0.5f) + 1.0f, 0.0f, (float)h);
     float *fl = pr->fl, *fh = pr->fh;
-    for (int j = 0; j < h; j++)
+    for (int j = jr0; j < jr1; j++)
         fl[j] = FLT_MAX, fh[j] = -FLT_MAX;
     for (int k = 0; k < n_seg; k++)
         rows_add_segment(fl, fh, h, su[2 * k], sv[2 * k], su[2 * k + 1], sv[2 * k + 1]);
     for (int a = 0; a < n_near; a++)
         for (int b = a + 1; b < n_near; b++)
             rows_add_segment(fl, fh, h, nu[a], nv[a], nu[b], nv[b]);
-    pr->j0 = h, pr->j1 = 0, pr->i0 = w, pr->i1 = 0;
-    for (int j = 0; j < h; j++) {
+    pr->j0 = h, pr->j1 = 0, pr->i0 = w, pr->i1 = 0; /* draw_prims reads rows [j0, j1) only */
+    for (int j = jr0; j < jr1; j++) {
         int lo = 0, hi = 0;
         if (fl[j] <= fh[j]) {
             /* pixel i's centre is i + 0.5: i in [lo - 0.5, hi - 0.5], 1 px more each side */
