@@ -625,37 +625,60 @@ static void walls_exact(const struct render_scene *s, struct cb_vec3 c, struct c
  * the carpet or the floor (room[] flags them): the wall hit interpolated
  * between exact ends when both ends see the same wall from about the same
  * distance (WALL_LERP), else exact per pixel. */
+/* The wall hits at pixels i0 and i1 - 1 of a row whose rays are a + i b.
+ * Returns 1 when they see one wall from distances close enough (WALL_LERP,
+ * scaled to the span's length) for the span to be interpolated. */
+static int wall_ends(const struct render_scene *s, struct cb_vec3 c, struct cb_vec3 a, struct cb_vec3 b, int i0, int i1,
+                     struct wall_hit *h0, struct wall_hit *h1)
+{
+    *h0 = wall_at(s, c, a.x + (float)i0 * b.x, a.y + (float)i0 * b.y, a.z + (float)i0 * b.z);
+    *h1 = wall_at(s, c, a.x + (float)(i1 - 1) * b.x, a.y + (float)(i1 - 1) * b.y, a.z + (float)(i1 - 1) * b.z);
+    /* e L / 4 px off: L e < 16 WALL_LERP (x 16 is exact in float: a 16-pixel span as before) */
+    return i1 - i0 > 1 && h0->wall == h1->wall &&
+           fabsf(h1->t - h0->t) * (float)(i1 - i0) < WALL_LERP * 16.0f * min2f(h0->t, h1->t);
+}
+
+/* An interpolated span between hits h0 and h1 when it is all ceiling or
+ * plain wall all along (room pixels only, or all when all). Returns 0,
+ * drawing nothing, otherwise. */
+static int wall_lerp_plain(const struct render_scene *s, struct wall_hit h0, struct wall_hit h1, int i0, int i1,
+                           const uint8_t *room, int all, uint16_t *crow)
+{
+    float k = 1.0f / (float)(i1 - 1 - i0);
+    float da = (h1.along - h0.along) * k, dz = (h1.z - h0.z) * k;
+    float lo = min2f(h0.along, h1.along), hi = max2f(h0.along, h1.along);
+    float zlo = min2f(h0.z, h1.z), zhi = max2f(h0.z, h1.z);
+    if (zlo > s->wall_height) { /* all ceiling */
+        for (int i = i0; i < i1; i++)
+            if (all || room[i - i0])
+                crow[i] = RENDER_CODE(RENDER_MAT_CEILING, 0);
+        return 1;
+    }
+    if (!(zlo >= 0.08f && zhi <= s->wall_height && (h0.wall != 1 || hi < 0.9f || lo > 2.8f)))
+        return 0;
+    /* plain wall all along: panels in Q16 panel widths, shading in Q16 levels */
+    int32_t pq = (int32_t)((h0.along * (1.0f / 1.2f) + 64.0f) * 65536.0f);
+    int32_t dpq = (int32_t)(da * (1.0f / 1.2f) * 65536.0f);
+    int32_t zq = (int32_t)(h0.z * 6.0f * 65536.0f), dzq = (int32_t)(dz * 6.0f * 65536.0f);
+    if (all) {
+        wall_fill(crow, i0, i1, pq, dpq, zq, dzq);
+        return 1;
+    }
+    for (int i = i0; i < i1; i++, pq += dpq, zq += dzq)
+        if (room[i - i0])
+            crow[i] = RENDER_CODE(RENDER_MAT_WALL, ((pq & 0xffff) < WALL_JOINT ? -35 : -5) + (zq >> 16));
+    return 1;
+}
+
 static void room_span(const struct render_scene *s, struct cb_vec3 c, struct cb_vec3 a, struct cb_vec3 b, int i0,
                       int i1, const uint8_t *room, int all, uint16_t *crow)
 {
-    struct wall_hit h0 = wall_at(s, c, a.x + (float)i0 * b.x, a.y + (float)i0 * b.y, a.z + (float)i0 * b.z);
-    struct wall_hit h1 = wall_at(s, c, a.x + (float)(i1 - 1) * b.x, a.y + (float)(i1 - 1) * b.y,
-                                 a.z + (float)(i1 - 1) * b.z);
-    if (i1 - i0 > 1 && h0.wall == h1.wall && fabsf(h1.t - h0.t) < WALL_LERP * min2f(h0.t, h1.t)) {
+    struct wall_hit h0, h1;
+    if (wall_ends(s, c, a, b, i0, i1, &h0, &h1)) {
+        if (wall_lerp_plain(s, h0, h1, i0, i1, room, all, crow))
+            return;
         float k = 1.0f / (float)(i1 - 1 - i0);
         float da = (h1.along - h0.along) * k, dz = (h1.z - h0.z) * k;
-        float lo = min2f(h0.along, h1.along), hi = max2f(h0.along, h1.along);
-        float zlo = min2f(h0.z, h1.z), zhi = max2f(h0.z, h1.z);
-        if (zlo > s->wall_height) { /* all ceiling */
-            for (int i = i0; i < i1; i++)
-                if (all || room[i - i0])
-                    crow[i] = RENDER_CODE(RENDER_MAT_CEILING, 0);
-            return;
-        }
-        if (zlo >= 0.08f && zhi <= s->wall_height && (h0.wall != 1 || hi < 0.9f || lo > 2.8f)) {
-            /* plain wall all along: panels in Q16 panel widths, shading in Q16 levels */
-            int32_t pq = (int32_t)((h0.along * (1.0f / 1.2f) + 64.0f) * 65536.0f);
-            int32_t dpq = (int32_t)(da * (1.0f / 1.2f) * 65536.0f);
-            int32_t zq = (int32_t)(h0.z * 6.0f * 65536.0f), dzq = (int32_t)(dz * 6.0f * 65536.0f);
-            if (all) {
-                wall_fill(crow, i0, i1, pq, dpq, zq, dzq);
-                return;
-            }
-            for (int i = i0; i < i1; i++, pq += dpq, zq += dzq)
-                if (room[i - i0])
-                    crow[i] = RENDER_CODE(RENDER_MAT_WALL, ((pq & 0xffff) < WALL_JOINT ? -35 : -5) + (zq >> 16));
-            return;
-        }
         float al = h0.along, z = h0.z;
         for (int i = i0; i < i1; i++, al += da, z += dz)
             if (room[i - i0])
@@ -1000,6 +1023,18 @@ static void draw_ground(const struct render_scene *s, const struct render_camera
                         for (; k < n; k++)
                             crow[i0 + k] = s->tex_code[s->tex[idx[k]]];
                         continue;
+                    }
+                    {
+                        /* both ends over the floor, so all (the points are monotonic along the
+                         * span, as in ground_inside): what is off the carpet is floor */
+                        float kn = (float)(i1 - 1 - i0), ex = fx + kn * sx, ey = fy + kn * sy;
+                        if (fx > rx0 && fx < rx1 && fy > ry0 && fy < ry1 && ex > rx0 && ex < rx1 && ey > ry0 &&
+                            ey < ry1) {
+                            for (int i = i0; i < i1; i++)
+                                crow[i] = ok[i - i0] ? s->tex_code[s->tex[idx[i - i0]]]
+                                                     : RENDER_CODE(RENDER_MAT_FLOOR, 0);
+                            continue;
+                        }
                     }
                     for (int i = i0; i < i1; i++) {
                         room[i - i0] = 0;
