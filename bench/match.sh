@@ -33,6 +33,15 @@ done
 # MATCH_BENCH_CALLGRIND_S (default 30; 0: skip) simulated seconds of the
 # 2 v 2 match, per simulated second and per camera frame (15 per second and
 # robot; nobody is removed that early); render = the camera hook.
+# Where the time goes (first 30 s of seed 5001, callgrind): 15.5e9
+# instructions, render 6.7e9 (43 %, 3.7e6 a frame: carpet and floor ~1.5e6,
+# mostly one texel lookup a pixel; solids 0.9e6; walls and ceiling 0.7e6;
+# shading into YUYV with noise 0.6e6), physics 6.4e9 (41 %; dWorldQuickStep
+# 5.9e9, of which the solver's row loop 3.5e9), cognition 1.8e9 (11 %,
+# localization over half of it), motion 0.14e9. Before this session's
+# renderer changes: 17.0e9, render 8.2e9 (4.6e6 a frame). Physics is now
+# about as large as render and is left as walking needs it (12 iterations,
+# four contacts a sole, two friction directions).
 CG=${MATCH_BENCH_CALLGRIND_S:-30}
 if [ "$CG" != 0 ] && command -v valgrind >/dev/null; then
   out=$(mktemp "$O/tmp/callgrind.XXXXXX")
