@@ -611,35 +611,74 @@ static void walls_exact(const struct render_scene *s, struct cb_vec3 c, struct c
 }
 #endif
 
+/* Along a span of L pixels whose ends see one wall at distances t0, t1 (in
+ * units of the ray), the hit's position on the wall is a ratio of linear
+ * functions of the pixel; the straight line between the exact ends is off
+ * by about L e / 4 px at the middle, e = |t1 - t0| / t. At e < 1/16 a
+ * 16-pixel span is off by under a quarter pixel (panel joints and shading
+ * steps move by that); it was 0.01, which sent every wall seen more than
+ * ~10 deg off square to the exact path (half the room's cost in a match). */
+#define WALL_LERP 0.0625f
+#define SPAN_LERP 0.0625f /* the same bound for the ground: dz's relative change along a span */
+
 /* Room pixels [i0, i1) of a row whose rays are a + i b and do not land on
  * the carpet or the floor (room[] flags them): the wall hit interpolated
  * between exact ends when both ends see the same wall from about the same
- * distance, else exact per pixel. */
+ * distance (WALL_LERP), else exact per pixel. */
+/* The wall hits at pixels i0 and i1 - 1 of a row whose rays are a + i b.
+ * Returns 1 when they see one wall from distances close enough (WALL_LERP,
+ * scaled to the span's length) for the span to be interpolated. */
+static int wall_ends(const struct render_scene *s, struct cb_vec3 c, struct cb_vec3 a, struct cb_vec3 b, int i0, int i1,
+                     struct wall_hit *h0, struct wall_hit *h1)
+{
+    *h0 = wall_at(s, c, a.x + (float)i0 * b.x, a.y + (float)i0 * b.y, a.z + (float)i0 * b.z);
+    *h1 = wall_at(s, c, a.x + (float)(i1 - 1) * b.x, a.y + (float)(i1 - 1) * b.y, a.z + (float)(i1 - 1) * b.z);
+    /* e L / 4 px off: L e < 16 WALL_LERP (x 16 is exact in float: a 16-pixel span as before) */
+    return i1 - i0 > 1 && h0->wall == h1->wall &&
+           fabsf(h1->t - h0->t) * (float)(i1 - i0) < WALL_LERP * 16.0f * min2f(h0->t, h1->t);
+}
+
+/* An interpolated span between hits h0 and h1 when it is all ceiling or
+ * plain wall all along (room pixels only, or all when all). Returns 0,
+ * drawing nothing, otherwise. */
+static int wall_lerp_plain(const struct render_scene *s, struct wall_hit h0, struct wall_hit h1, int i0, int i1,
+                           const uint8_t *room, int all, uint16_t *crow)
+{
+    float k = 1.0f / (float)(i1 - 1 - i0);
+    float da = (h1.along - h0.along) * k, dz = (h1.z - h0.z) * k;
+    float lo = min2f(h0.along, h1.along), hi = max2f(h0.along, h1.along);
+    float zlo = min2f(h0.z, h1.z), zhi = max2f(h0.z, h1.z);
+    if (zlo > s->wall_height) { /* all ceiling */
+        for (int i = i0; i < i1; i++)
+            if (all || room[i - i0])
+                crow[i] = RENDER_CODE(RENDER_MAT_CEILING, 0);
+        return 1;
+    }
+    if (!(zlo >= 0.08f && zhi <= s->wall_height && (h0.wall != 1 || hi < 0.9f || lo > 2.8f)))
+        return 0;
+    /* plain wall all along: panels in Q16 panel widths, shading in Q16 levels */
+    int32_t pq = (int32_t)((h0.along * (1.0f / 1.2f) + 64.0f) * 65536.0f);
+    int32_t dpq = (int32_t)(da * (1.0f / 1.2f) * 65536.0f);
+    int32_t zq = (int32_t)(h0.z * 6.0f * 65536.0f), dzq = (int32_t)(dz * 6.0f * 65536.0f);
+    if (all) {
+        wall_fill(crow, i0, i1, pq, dpq, zq, dzq);
+        return 1;
+    }
+    for (int i = i0; i < i1; i++, pq += dpq, zq += dzq)
+        if (room[i - i0])
+            crow[i] = RENDER_CODE(RENDER_MAT_WALL, ((pq & 0xffff) < WALL_JOINT ? -35 : -5) + (zq >> 16));
+    return 1;
+}
+
 static void room_span(const struct render_scene *s, struct cb_vec3 c, struct cb_vec3 a, struct cb_vec3 b, int i0,
                       int i1, const uint8_t *room, int all, uint16_t *crow)
 {
-    struct wall_hit h0 = wall_at(s, c, a.x + (float)i0 * b.x, a.y + (float)i0 * b.y, a.z + (float)i0 * b.z);
-    struct wall_hit h1 = wall_at(s, c, a.x + (float)(i1 - 1) * b.x, a.y + (float)(i1 - 1) * b.y,
-                                 a.z + (float)(i1 - 1) * b.z);
-    if (i1 - i0 > 1 && h0.wall == h1.wall && fabsf(h1.t - h0.t) < 0.01f * min2f(h0.t, h1.t)) {
+    struct wall_hit h0, h1;
+    if (wall_ends(s, c, a, b, i0, i1, &h0, &h1)) {
+        if (wall_lerp_plain(s, h0, h1, i0, i1, room, all, crow))
+            return;
         float k = 1.0f / (float)(i1 - 1 - i0);
         float da = (h1.along - h0.along) * k, dz = (h1.z - h0.z) * k;
-        float lo = min2f(h0.along, h1.along), hi = max2f(h0.along, h1.along);
-        float zlo = min2f(h0.z, h1.z), zhi = max2f(h0.z, h1.z);
-        if (zlo >= 0.08f && zhi <= s->wall_height && (h0.wall != 1 || hi < 0.9f || lo > 2.8f)) {
-            /* plain wall all along: panels in Q16 panel widths, shading in Q16 levels */
-            int32_t pq = (int32_t)((h0.along * (1.0f / 1.2f) + 64.0f) * 65536.0f);
-            int32_t dpq = (int32_t)(da * (1.0f / 1.2f) * 65536.0f);
-            int32_t zq = (int32_t)(h0.z * 6.0f * 65536.0f), dzq = (int32_t)(dz * 6.0f * 65536.0f);
-            if (all) {
-                wall_fill(crow, i0, i1, pq, dpq, zq, dzq);
-                return;
-            }
-            for (int i = i0; i < i1; i++, pq += dpq, zq += dzq)
-                if (room[i - i0])
-                    crow[i] = RENDER_CODE(RENDER_MAT_WALL, ((pq & 0xffff) < WALL_JOINT ? -35 : -5) + (zq >> 16));
-            return;
-        }
         float al = h0.along, z = h0.z;
         for (int i = i0; i < i1; i++, al += da, z += dz)
             if (room[i - i0])
@@ -707,6 +746,50 @@ static int ground_texels(float fx, float fy, float sx, float sy, int n, int tw, 
     return all;
 }
 
+/* The codes of n (<= 16) ground points fx + k sx, fy + k sy (texels) when
+ * both ends, so all n, are on the texture: ground_texels' texels (the same
+ * float operations; its column (int)(g + 1) is monotonic in k, so the ends
+ * bound every point) without its per-point tests, one lookup per pixel.
+ * Returns 0, drawing nothing, when an end is off the texture. */
+static int ground_inside(const struct render_scene *s, float fx, float fy, float sx, float sy, int n, uint16_t *crow)
+{
+    float kn = (float)(n - 1);
+    float ex = fx + kn * sx, ey = fy + kn * sy;
+    /* off when an end's g is at or below -1 (ground_texels' guard), else by its column */
+    if (!(fx > -1.0f && fy > -1.0f && ex > -1.0f && ey > -1.0f && fx < (float)s->tex_w && ex < (float)s->tex_w &&
+          fy < (float)s->tex_h && ey < (float)s->tex_h))
+        return 0;
+    int32_t c0 = (int32_t)(fx + 1.0f), c1 = (int32_t)(ex + 1.0f), r0 = (int32_t)(fy + 1.0f), r1 = (int32_t)(ey + 1.0f);
+    if (c0 < 1 || c1 < 1 || r0 < 1 || r1 < 1 || c0 > s->tex_w || c1 > s->tex_w || r0 > s->tex_h || r1 > s->tex_h)
+        return 0;
+    const uint8_t *tex = s->tex;
+    const uint16_t *code = s->tex_code;
+    int k = 0;
+#if defined(__SSE2__) && !defined(RENDER_NO_SIMD)
+    const __m128 one = _mm_set1_ps(1.0f), four = _mm_set1_ps(4.0f);
+    const __m128 vfx = _mm_set1_ps(fx), vfy = _mm_set1_ps(fy), vsx = _mm_set1_ps(sx), vsy = _mm_set1_ps(sy);
+    const __m128i mw = _mm_set1_epi32((RENDER_TEX_MAX_W << 16) | 1), base = _mm_set1_epi32(RENDER_TEX_MAX_W + 1);
+    __m128 k0 = _mm_set_ps(3.0f, 2.0f, 1.0f, 0.0f);
+    for (; k + 4 <= n; k += 4, k0 = _mm_add_ps(k0, four)) {
+        __m128i cx = _mm_cvttps_epi32(_mm_add_ps(_mm_add_ps(vfx, _mm_mul_ps(k0, vsx)), one));
+        __m128i cy = _mm_cvttps_epi32(_mm_add_ps(_mm_add_ps(vfy, _mm_mul_ps(k0, vsy)), one));
+        /* columns and rows fit 16 bits: (cx, cy) pairs times (1, RENDER_TEX_MAX_W) */
+        __m128i xy = _mm_or_si128(cx, _mm_slli_epi32(cy, 16));
+        int32_t idx[4];
+        _mm_storeu_si128((__m128i *)idx, _mm_sub_epi32(_mm_madd_epi16(xy, mw), base));
+        crow[k] = code[tex[idx[0]]];
+        crow[k + 1] = code[tex[idx[1]]];
+        crow[k + 2] = code[tex[idx[2]]];
+        crow[k + 3] = code[tex[idx[3]]];
+    }
+#endif
+    for (; k < n; k++) {
+        int32_t ix = (int32_t)(fx + (float)k * sx + 1.0f) - 1, iy = (int32_t)(fy + (float)k * sy + 1.0f) - 1;
+        crow[k] = code[tex[iy * RENDER_TEX_MAX_W + ix]];
+    }
+    return 1;
+}
+
 /* The 16-pixel spans of a row: [16 k, min(16 k + 16, w)). */
 #define GROUND_MAX_SPANS ((RENDER_MAX_WIDTH + 15) / 16 + 3)
 struct ground_spans {
@@ -729,7 +812,7 @@ static void span_setup(struct ground_spans *g, int k, struct cb_vec3 a, struct c
     g->mode[k] = 0;
     if (dz0 >= 0.0f && dz1 >= 0.0f) {
         g->mode[k] = 2;
-    } else if (dz0 < 0.0f && dz1 < 0.0f && fabsf(dz1 - dz0) < 0.01f * min2f(-dz0, -dz1) && g->wide[k]) {
+    } else if (dz0 < 0.0f && dz1 < 0.0f && fabsf(dz1 - dz0) < SPAN_LERP * min2f(-dz0, -dz1) && g->wide[k]) {
         float t0 = kz / dz0, t1 = kz / dz1;
         float fx = ox + t0 * (a.x + f0 * b.x), fy = oy + t0 * (a.y + f0 * b.y);
         float fx1 = ox + t1 * (a.x + f1 * b.x), fy1 = oy + t1 * (a.y + f1 * b.y);
@@ -747,7 +830,7 @@ static void spans_setup(struct ground_spans *g, struct cb_vec3 a, struct cb_vec3
     const __m128 ax = _mm_set1_ps(a.x), ay = _mm_set1_ps(a.y), az = _mm_set1_ps(a.z);
     const __m128 bx = _mm_set1_ps(b.x), by = _mm_set1_ps(b.y), bz = _mm_set1_ps(b.z);
     const __m128 vkz = _mm_set1_ps(kz), vox = _mm_set1_ps(ox), voy = _mm_set1_ps(oy), zero = _mm_setzero_ps();
-    const __m128 pct = _mm_set1_ps(0.01f), sign = _mm_set1_ps(-0.0f);
+    const __m128 pct = _mm_set1_ps(SPAN_LERP), sign = _mm_set1_ps(-0.0f);
     const __m128i one = _mm_set1_epi32(1), two = _mm_set1_epi32(2);
     for (; k + 4 <= g->n; k += 4) {
         __m128 f0 = _mm_loadu_ps(g->f0 + k), f1 = _mm_loadu_ps(g->f1 + k);
@@ -842,6 +925,25 @@ static int ground_exact4(const struct render_scene *s, const struct ground_const
 }
 #endif
 
+/* How many of pixels [i0, i1) of a row solids cover (oid != 0). */
+static int span_solids(const uint8_t *oid, int i0, int i1)
+{
+#if defined(__SSE2__) && !defined(RENDER_NO_SIMD)
+    if (i1 - i0 == 16) {
+        __m128i z = _mm_cmpeq_epi8(_mm_loadu_si128((const __m128i *)(oid + i0)), _mm_setzero_si128());
+        unsigned m = (unsigned)_mm_movemask_epi8(z); /* the free pixels; popcount without POPCNT: */
+        m = m - ((m >> 1) & 0x5555u);
+        m = (m & 0x3333u) + ((m >> 2) & 0x3333u);
+        m = (m + (m >> 4)) & 0x0f0fu;
+        return 16 - (int)((m + (m >> 8)) & 0x1fu);
+    }
+#endif
+    int n = 0;
+    for (int i = i0; i < i1; i++)
+        n += oid[i] != 0;
+    return n;
+}
+
 static void draw_ground(const struct render_scene *s, const struct render_camera *c, const struct ray_rows *rr,
                         struct render_frame *out)
 {
@@ -868,89 +970,125 @@ static void draw_ground(const struct render_scene *s, const struct render_camera
         g.f0[k] = (float)i0, g.f1[k] = (float)(i1 - 1), g.fn[k] = (float)(i1 - 1 - i0);
         g.wide[k] = i1 - i0 > 1 ? -1 : 0;
     }
+    uint16_t under[RENDER_MAX_WIDTH]; /* a span's ground where solids cover part of it */
     for (int j = 0; j < h; j++) {
         struct cb_vec3 a = cb_vec3_add(rr->a0, cb_vec3_scale(rr->dj, (float)j));
-        uint16_t *crow = out->code + (size_t)j * (size_t)w;
-        memset(out->oid + (size_t)j * (size_t)w, 0, (size_t)w);
+        uint16_t *const row_code = out->code + (size_t)j * (size_t)w;
+        const uint8_t *oid = out->oid + (size_t)j * (size_t)w;
+        int s_lo = out->solid_lo[j], s_hi = out->solid_hi[j];
         float bx = rr->b.x, by = rr->b.y, bz = rr->b.z;
-        /* Spans of 16 pixels: where the ray's dz changes by under 1 % along a
-         * span, the ground point is interpolated linearly between its exact
-         * ends (off by under 1e-4 of the span's length on the ground);
-         * elsewhere (near a tilted horizon) every pixel is exact. */
+        /* Spans of 16 pixels: where the ray's dz changes by under 1/16 along
+         * a span (SPAN_LERP), the ground point is interpolated linearly
+         * between its exact ends (off by under 1/4 px, as the walls, see
+         * WALL_LERP; it was 1/100); elsewhere (near a tilted horizon) every
+         * pixel is exact. */
         spans_setup(&g, a, rr->b, kz, ox, oy);
         for (int i0 = 0, sp = 0; i0 < w; i0 += 16, sp++) {
             int i1 = i0 + 16 < w ? i0 + 16 : w;
-            uint8_t room[16];
-            int n_room = 0;
-            if (g.mode[sp] == 2) {
-                memset(room, 1, sizeof room);
-                room_span(s, cam, a, rr->b, i0, i1, room, 1, crow);
-                continue;
+            /* Solids were drawn first: a span they cover is skipped, one they
+             * cover in part is drawn aside and merged where they are not. */
+            uint16_t *crow = row_code;
+            int part = 0;
+            if (i1 > s_lo && i0 < s_hi) {
+                int n_solid = span_solids(oid, i0, i1);
+                if (n_solid == i1 - i0)
+                    continue;
+                if (n_solid) {
+                    crow = under;
+                    part = 1;
+                }
             }
-            if (g.mode[sp] == 1) {
-                float fx = g.fx[sp], fy = g.fy[sp], sx = g.sx[sp], sy = g.sy[sp];
-                int32_t idx[16], ok[16];
-                if (ground_texels(fx, fy, sx, sy, i1 - i0, s->tex_w, s->tex_h, idx, ok)) {
-                    /* all on the carpet: no room pixels */
-                    int k = 0, n = i1 - i0;
-                    for (; k + 4 <= n; k += 4) {
-                        crow[i0 + k] = s->tex_code[s->tex[idx[k]]];
-                        crow[i0 + k + 1] = s->tex_code[s->tex[idx[k + 1]]];
-                        crow[i0 + k + 2] = s->tex_code[s->tex[idx[k + 2]]];
-                        crow[i0 + k + 3] = s->tex_code[s->tex[idx[k + 3]]];
-                    }
-                    for (; k < n; k++)
-                        crow[i0 + k] = s->tex_code[s->tex[idx[k]]];
+            do { /* one span; a continue here ends it */
+                uint8_t room[16];
+                int n_room = 0;
+                if (g.mode[sp] == 2) {
+                    memset(room, 1, sizeof room);
+                    room_span(s, cam, a, rr->b, i0, i1, room, 1, crow);
                     continue;
                 }
-                for (int i = i0; i < i1; i++) {
-                    room[i - i0] = 0;
-                    if (ok[i - i0]) {
-                        unsigned tex = s->tex[idx[i - i0]];
-                        crow[i] = s->tex_code[tex];
+                if (g.mode[sp] == 1) {
+                    float fx = g.fx[sp], fy = g.fy[sp], sx = g.sx[sp], sy = g.sy[sp];
+                    if (ground_inside(s, fx, fy, sx, sy, i1 - i0, crow + i0))
+                        continue; /* all on the carpet */
+                    int32_t idx[16], ok[16];
+                    if (ground_texels(fx, fy, sx, sy, i1 - i0, s->tex_w, s->tex_h, idx, ok)) {
+                        /* all on the carpet: no room pixels */
+                        int k = 0, n = i1 - i0;
+                        for (; k + 4 <= n; k += 4) {
+                            crow[i0 + k] = s->tex_code[s->tex[idx[k]]];
+                            crow[i0 + k + 1] = s->tex_code[s->tex[idx[k + 1]]];
+                            crow[i0 + k + 2] = s->tex_code[s->tex[idx[k + 2]]];
+                            crow[i0 + k + 3] = s->tex_code[s->tex[idx[k + 3]]];
+                        }
+                        for (; k < n; k++)
+                            crow[i0 + k] = s->tex_code[s->tex[idx[k]]];
                         continue;
                     }
-                    float gx = fx + (float)(i - i0) * sx, gy = fy + (float)(i - i0) * sy;
-                    if (gx > rx0 && gx < rx1 && gy > ry0 && gy < ry1) {
-                        crow[i] = RENDER_CODE(RENDER_MAT_FLOOR, 0);
-                    } else {
+                    {
+                        /* both ends over the floor, so all (the points are monotonic along the
+                         * span, as in ground_inside): what is off the carpet is floor */
+                        float kn = (float)(i1 - 1 - i0), ex = fx + kn * sx, ey = fy + kn * sy;
+                        if (fx > rx0 && fx < rx1 && fy > ry0 && fy < ry1 && ex > rx0 && ex < rx1 && ey > ry0 &&
+                            ey < ry1) {
+                            for (int i = i0; i < i1; i++)
+                                crow[i] = ok[i - i0] ? s->tex_code[s->tex[idx[i - i0]]]
+                                                     : RENDER_CODE(RENDER_MAT_FLOOR, 0);
+                            continue;
+                        }
+                    }
+                    for (int i = i0; i < i1; i++) {
+                        room[i - i0] = 0;
+                        if (ok[i - i0]) {
+                            unsigned tex = s->tex[idx[i - i0]];
+                            crow[i] = s->tex_code[tex];
+                            continue;
+                        }
+                        float gx = fx + (float)(i - i0) * sx, gy = fy + (float)(i - i0) * sy;
+                        if (gx > rx0 && gx < rx1 && gy > ry0 && gy < ry1) {
+                            crow[i] = RENDER_CODE(RENDER_MAT_FLOOR, 0);
+                        } else {
+                            room[i - i0] = 1;
+                            n_room++;
+                        }
+                    }
+                } else {
+                    int i = i0;
+#if defined(__SSE2__) && !defined(RENDER_NO_SIMD)
+                    for (; i + 4 <= i1; i += 4)
+                        n_room += ground_exact4(s, &gx, a, rr->b, i, crow, room + (i - i0));
+#endif
+                    for (; i < i1; i++) {
+                        float dx = a.x + (float)i * bx, dy = a.y + (float)i * by, dz = a.z + (float)i * bz;
+                        room[i - i0] = 0;
+                        if (dz < 0.0f) {
+                            float t = kz / dz; /* texels per unit of d */
+                            float fx = ox + t * dx, fy = oy + t * dy;
+                            /* Compared as floats first: near the horizon t is huge
+                             * and fx, fy need not fit an int. */
+                            int near = fx > -1.0f && fx < twf && fy > -1.0f && fy < thf;
+                            unsigned ix = near ? (unsigned)((int)(fx + 1.0f) - 1) : tw;
+                            unsigned iy = near ? (unsigned)((int)(fy + 1.0f) - 1) : th;
+                            if (ix < tw && iy < th) {
+                                unsigned tex = s->tex[iy * RENDER_TEX_MAX_W + ix];
+                                crow[i] = s->tex_code[tex];
+                                continue;
+                            }
+                            if (fx > rx0 && fx < rx1 && fy > ry0 && fy < ry1) {
+                                crow[i] = RENDER_CODE(RENDER_MAT_FLOOR, 0);
+                                continue;
+                            }
+                        }
                         room[i - i0] = 1;
                         n_room++;
                     }
                 }
-            } else {
-                int i = i0;
-#if defined(__SSE2__) && !defined(RENDER_NO_SIMD)
-                for (; i + 4 <= i1; i += 4)
-                    n_room += ground_exact4(s, &gx, a, rr->b, i, crow, room + (i - i0));
-#endif
-                for (; i < i1; i++) {
-                    float dx = a.x + (float)i * bx, dy = a.y + (float)i * by, dz = a.z + (float)i * bz;
-                    room[i - i0] = 0;
-                    if (dz < 0.0f) {
-                        float t = kz / dz; /* texels per unit of d */
-                        float fx = ox + t * dx, fy = oy + t * dy;
-                        /* Compared as floats first: near the horizon t is huge
-                         * and fx, fy need not fit an int. */
-                        int near = fx > -1.0f && fx < twf && fy > -1.0f && fy < thf;
-                        unsigned ix = near ? (unsigned)((int)(fx + 1.0f) - 1) : tw;
-                        unsigned iy = near ? (unsigned)((int)(fy + 1.0f) - 1) : th;
-                        if (ix < tw && iy < th) {
-                            unsigned tex = s->tex[iy * RENDER_TEX_MAX_W + ix];
-                            crow[i] = s->tex_code[tex];
-                            continue;
-                        }
-                        if (fx > rx0 && fx < rx1 && fy > ry0 && fy < ry1) {
-                            crow[i] = RENDER_CODE(RENDER_MAT_FLOOR, 0);
-                            continue;
-                        }
-                    }
-                    room[i - i0] = 1;
-                    n_room++;
-                }
-            }
-            if (n_room)
-                room_span(s, cam, a, rr->b, i0, i1, room, n_room == i1 - i0, crow);
+                if (n_room)
+                    room_span(s, cam, a, rr->b, i0, i1, room, n_room == i1 - i0, crow);
+            } while (0);
+            if (part)
+                for (int i = i0; i < i1; i++)
+                    if (!oid[i])
+                        row_code[i] = under[i];
         }
     }
 }
@@ -1077,16 +1215,18 @@ static int prim_rows(const struct render_prim *p, const struct render_camera *c,
     /* wholly beside, above or below the image (the margins as in the rows) */
     if (umax < -2.0f || umin > (float)w + 2.0f || vmax < -2.0f || vmin > (float)h + 2.0f)
         return 0;
+    /* rows_add_segment's rows for the whole extent: no segment reaches beyond them */
+    int jr0 = (int)clampf(ceilf(vmin - 1.5f), 0.0f, (float)h), jr1 = (int)clampf(floorf(vmax + 0.5f) + 1.0f, 0.0f, (float)h);
     float *fl = pr->fl, *fh = pr->fh;
-    for (int j = 0; j < h; j++)
+    for (int j = jr0; j < jr1; j++)
         fl[j] = FLT_MAX, fh[j] = -FLT_MAX;
     for (int k = 0; k < n_seg; k++)
         rows_add_segment(fl, fh, h, su[2 * k], sv[2 * k], su[2 * k + 1], sv[2 * k + 1]);
     for (int a = 0; a < n_near; a++)
         for (int b = a + 1; b < n_near; b++)
             rows_add_segment(fl, fh, h, nu[a], nv[a], nu[b], nv[b]);
-    pr->j0 = h, pr->j1 = 0, pr->i0 = w, pr->i1 = 0;
-    for (int j = 0; j < h; j++) {
+    pr->j0 = h, pr->j1 = 0, pr->i0 = w, pr->i1 = 0; /* draw_prims reads rows [j0, j1) only */
+    for (int j = jr0; j < jr1; j++) {
         int lo = 0, hi = 0;
         if (fl[j] <= fh[j]) {
             /* pixel i's centre is i + 0.5: i in [lo - 0.5, hi - 0.5], 1 px more each side */
@@ -1111,6 +1251,119 @@ static void rows_whole(const struct render_camera *c, struct prim_rows *pr)
     for (int j = 0; j < c->height; j++)
         pr->lo[j] = 0, pr->hi[j] = c->width;
 }
+
+#if defined(__SSE2__) && !defined(RENDER_NO_SIMD)
+/* A solid's per-frame constants in its own frame (draw_prims). */
+struct prim_consts {
+    int kind, faces, fax[3], fb1[3], fb2[3];
+    float fpl[3], fnum[3], fo1[3], fo2[3], fs1[3], fs2[3];
+    uint16_t fcode[3];
+    struct cb_vec3 o, lw;
+    float r, cc, oo, hl, zc, ncap, half_shade;
+    int cap, mat;
+};
+
+static inline __m128 sel_ps(__m128 m, __m128 a, __m128 b)
+{
+    return _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b));
+}
+
+/* draw_prims' per-pixel ray test for the four rays d = al + (i + k) bl, k =
+ * 0..3: the same IEEE float operations in the same order as the C code
+ * there, so the same hits, distances and codes. Returns the hit lanes' bits. */
+static int prim_hit4(const struct prim_consts *p, struct cb_vec3 al, struct cb_vec3 bl, int i, float t4[4],
+                     uint16_t code4[4])
+{
+    const __m128 fi = _mm_add_ps(_mm_set1_ps((float)i), _mm_set_ps(3.0f, 2.0f, 1.0f, 0.0f)); /* exact */
+    const __m128 dx = _mm_add_ps(_mm_set1_ps(al.x), _mm_mul_ps(fi, _mm_set1_ps(bl.x)));
+    const __m128 dy = _mm_add_ps(_mm_set1_ps(al.y), _mm_mul_ps(fi, _mm_set1_ps(bl.y)));
+    const __m128 dz = _mm_add_ps(_mm_set1_ps(al.z), _mm_mul_ps(fi, _mm_set1_ps(bl.z)));
+    const __m128 zero = _mm_setzero_ps(), sign = _mm_set1_ps(-0.0f);
+    const __m128 ox = _mm_set1_ps(p->o.x), oy = _mm_set1_ps(p->o.y), oz = _mm_set1_ps(p->o.z);
+    __m128 t = _mm_set1_ps(-1.0f);
+    int hit;
+    if (p->kind == RENDER_PRIM_BOX) {
+        const __m128 dc[3] = {dx, dy, dz};
+        __m128 found = zero;
+        __m128i code = _mm_setzero_si128();
+        for (int f = 0; f < p->faces; f++) {
+            __m128 da = dc[p->fax[f]];
+            __m128 away = _mm_cmpge_ps(_mm_mul_ps(da, _mm_set1_ps(p->fpl[f])), zero);
+            __m128 tf = _mm_div_ps(_mm_set1_ps(p->fnum[f]), da);
+            __m128 e1 = _mm_andnot_ps(sign, _mm_add_ps(_mm_set1_ps(p->fo1[f]), _mm_mul_ps(tf, dc[p->fb1[f]])));
+            __m128 e2 = _mm_andnot_ps(sign, _mm_add_ps(_mm_set1_ps(p->fo2[f]), _mm_mul_ps(tf, dc[p->fb2[f]])));
+            __m128 in = _mm_and_ps(_mm_cmple_ps(e1, _mm_set1_ps(p->fs1[f])), _mm_cmple_ps(e2, _mm_set1_ps(p->fs2[f])));
+            __m128 take = _mm_andnot_ps(found, _mm_andnot_ps(away, in)); /* the first face met */
+            t = sel_ps(take, tf, t);
+            code = _mm_or_si128(_mm_andnot_si128(_mm_castps_si128(take), code),
+                                _mm_and_si128(_mm_castps_si128(take), _mm_set1_epi32(p->fcode[f])));
+            found = _mm_or_ps(found, take);
+        }
+        hit = _mm_movemask_ps(_mm_cmpgt_ps(t, zero));
+        if (!hit)
+            return 0;
+        int32_t cv[4];
+        _mm_storeu_si128((__m128i *)cv, code);
+        for (int k = 0; k < 4; k++)
+            code4[k] = (uint16_t)cv[k];
+        _mm_storeu_ps(t4, t);
+        return hit;
+    }
+    __m128 nx = zero, ny = zero, nz = zero;
+    if (p->kind == RENDER_PRIM_CYLINDER) {
+        const __m128 r = _mm_set1_ps(p->r), hl = _mm_set1_ps(p->hl), tiny = _mm_set1_ps(1e-12f);
+        __m128 A = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy));
+        __m128 B = _mm_add_ps(_mm_mul_ps(ox, dx), _mm_mul_ps(oy, dy));
+        __m128 disc = _mm_sub_ps(_mm_mul_ps(B, B), _mm_mul_ps(A, _mm_set1_ps(p->cc)));
+        __m128 gone = _mm_cmplt_ps(disc, zero); /* misses the infinite cylinder */
+        if (_mm_movemask_ps(gone) == 0xf)
+            return 0;
+        __m128 ts = _mm_div_ps(_mm_sub_ps(_mm_xor_ps(B, sign), _mm_sqrt_ps(disc)), A);
+        __m128 z = _mm_add_ps(oz, _mm_mul_ps(ts, dz));
+        __m128 side = _mm_and_ps(_mm_cmpgt_ps(A, tiny),
+                                 _mm_and_ps(_mm_cmpgt_ps(ts, zero), _mm_cmple_ps(_mm_andnot_ps(sign, z), hl)));
+        t = sel_ps(side, ts, t);
+        nx = _mm_and_ps(side, _mm_div_ps(_mm_add_ps(ox, _mm_mul_ps(ts, dx)), r));
+        ny = _mm_and_ps(side, _mm_div_ps(_mm_add_ps(oy, _mm_mul_ps(ts, dy)), r));
+        if (p->cap) {
+            __m128 tc = _mm_div_ps(_mm_sub_ps(_mm_set1_ps(p->zc), oz), dz);
+            __m128 x = _mm_add_ps(ox, _mm_mul_ps(tc, dx)), y = _mm_add_ps(oy, _mm_mul_ps(tc, dy));
+            __m128 on = _mm_and_ps(_mm_cmpgt_ps(_mm_andnot_ps(sign, dz), tiny), _mm_cmpgt_ps(tc, zero));
+            on = _mm_and_ps(on, _mm_cmple_ps(_mm_add_ps(_mm_mul_ps(x, x), _mm_mul_ps(y, y)), _mm_mul_ps(r, r)));
+            on = _mm_and_ps(on, _mm_or_ps(_mm_cmplt_ps(t, zero), _mm_cmplt_ps(tc, t)));
+            t = sel_ps(on, tc, t);
+            nx = _mm_andnot_ps(on, nx), ny = _mm_andnot_ps(on, ny);
+            nz = _mm_and_ps(on, _mm_set1_ps(p->ncap));
+        }
+        hit = _mm_movemask_ps(_mm_andnot_ps(gone, _mm_cmpgt_ps(t, zero)));
+    } else {
+        __m128 A = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
+        __m128 B = _mm_add_ps(_mm_add_ps(_mm_mul_ps(ox, dx), _mm_mul_ps(oy, dy)), _mm_mul_ps(oz, dz));
+        __m128 disc = _mm_sub_ps(_mm_mul_ps(B, B), _mm_mul_ps(A, _mm_set1_ps(p->oo)));
+        if (p->oo <= 0.0f)
+            return 0;
+        hit = _mm_movemask_ps(_mm_andnot_ps(_mm_or_ps(_mm_cmplt_ps(disc, zero), _mm_cmpge_ps(B, zero)),
+                                            _mm_castsi128_ps(_mm_set1_epi32(-1))));
+        if (!hit)
+            return 0;
+        t = _mm_div_ps(_mm_sub_ps(_mm_xor_ps(B, sign), _mm_sqrt_ps(disc)), A);
+        __m128 ir = _mm_set1_ps(1.0f / p->r);
+        nx = _mm_mul_ps(_mm_add_ps(ox, _mm_mul_ps(t, dx)), ir);
+        ny = _mm_mul_ps(_mm_add_ps(oy, _mm_mul_ps(t, dy)), ir);
+        nz = _mm_mul_ps(_mm_add_ps(oz, _mm_mul_ps(t, dz)), ir);
+    }
+    if (!hit)
+        return 0;
+    __m128 dot = _mm_add_ps(_mm_add_ps(_mm_mul_ps(nx, _mm_set1_ps(p->lw.x)), _mm_mul_ps(ny, _mm_set1_ps(p->lw.y))),
+                            _mm_mul_ps(nz, _mm_set1_ps(p->lw.z)));
+    int32_t sh[4];
+    _mm_storeu_si128((__m128i *)sh, _mm_cvttps_epi32(_mm_mul_ps(_mm_set1_ps(p->half_shade), dot)));
+    for (int k = 0; k < 4; k++)
+        code4[k] = RENDER_CODE(p->mat, sh[k]);
+    _mm_storeu_ps(t4, t);
+    return hit;
+}
+#endif
 
 static void draw_prims(const struct render_scene *s, const struct render_camera *c, const struct ray_rows *rr,
                        struct render_frame *out, struct render_boxes *ob, int exhaustive)
@@ -1178,6 +1431,15 @@ static void draw_prims(const struct render_scene *s, const struct render_camera 
         int cap = fabsf(o.z) > hl;
         float zc = o.z > 0.0f ? hl : -hl, ncap = o.z > 0.0f ? 1.0f : -1.0f;
         const int kind = p->kind;
+#if defined(__SSE2__) && !defined(RENDER_NO_SIMD)
+        struct prim_consts pc;
+        pc.kind = kind, pc.faces = faces, pc.o = o, pc.lw = lw, pc.r = r, pc.cc = cc, pc.oo = oo, pc.hl = hl;
+        pc.zc = zc, pc.ncap = ncap, pc.half_shade = half_shade, pc.cap = cap, pc.mat = mat;
+        for (int f = 0; f < 3; f++) {
+            pc.fax[f] = fax[f], pc.fb1[f] = fb1[f], pc.fb2[f] = fb2[f], pc.fpl[f] = fpl[f], pc.fnum[f] = fnum[f];
+            pc.fo1[f] = fo1[f], pc.fo2[f] = fo2[f], pc.fs1[f] = fs1[f], pc.fs2[f] = fs2[f], pc.fcode[f] = fcode[f];
+        }
+#endif
         for (int j = j0; j < j1; j++) {
             int i0 = pr.lo[j], i1 = pr.hi[j];
             if (i0 >= i1)
@@ -1185,7 +1447,40 @@ static void draw_prims(const struct render_scene *s, const struct render_camera 
             struct cb_vec3 al = mul_t(R, cb_vec3_add(rr->a0, cb_vec3_scale(rr->dj, (float)j)));
             size_t row = (size_t)j * (size_t)w;
             int in = 0; /* solids are convex: their pixels in a row are one run */
-            for (int i = i0; i < i1; i++) {
+            int run0 = i1, run1 = i0; /* the run's pixels drawn */
+            int i = i0;
+#if defined(__SSE2__) && !defined(RENDER_NO_SIMD)
+            /* four rays at a time, then taken in order as the loop below does */
+            for (; i + 4 <= i1; i += 4) {
+                float t4[4];
+                uint16_t c4[4];
+                int m = prim_hit4(&pc, al, bl, i, t4, c4);
+                if (!m) {
+                    if (in)
+                        goto row_done; /* past the run */
+                    continue;
+                }
+                /* the run's lanes: from the first hit (or lane 0 inside the run) to the next miss */
+                int k0 = in ? 0 : __builtin_ctz((unsigned)m);
+                int n = __builtin_ctz(~((unsigned)m >> k0));
+                if (n == 0)
+                    goto row_done;
+                in = 1;
+                size_t px = row + (size_t)i;
+                for (int k = k0; k < k0 + n; k++) {
+                    if (out->oid[px + (size_t)k] && out->depth[px + (size_t)k] <= t4[k])
+                        continue;
+                    out->oid[px + (size_t)k] = id;
+                    out->depth[px + (size_t)k] = t4[k];
+                    out->code[px + (size_t)k] = c4[k];
+                    run0 = i + k < run0 ? i + k : run0;
+                    run1 = i + k + 1;
+                }
+                if (k0 + n < 4)
+                    goto row_done; /* a miss after the run */
+            }
+#endif
+            for (; i < i1; i++) {
                 /* the ray of pixel i, whatever span it is tested in */
                 struct cb_vec3 d = {al.x + (float)i * bl.x, al.y + (float)i * bl.y, al.z + (float)i * bl.z};
                 float t;
@@ -1251,14 +1546,23 @@ static void draw_prims(const struct render_scene *s, const struct render_camera 
                 out->oid[px] = id;
                 out->depth[px] = t;
                 out->code[px] = code;
-                hit_i0 = i < hit_i0 ? i : hit_i0;
-                hit_i1 = i + 1 > hit_i1 ? i + 1 : hit_i1;
-                hit_j0 = j < hit_j0 ? j : hit_j0;
-                hit_j1 = j + 1;
+                run0 = i < run0 ? i : run0;
+                run1 = i + 1;
                 continue;
             miss:
                 if (in)
                     break; /* past the run */
+            }
+#if defined(__SSE2__) && !defined(RENDER_NO_SIMD)
+        row_done:
+#endif
+            if (run0 < run1) {
+                hit_i0 = run0 < hit_i0 ? run0 : hit_i0;
+                hit_i1 = run1 > hit_i1 ? run1 : hit_i1;
+                hit_j0 = j < hit_j0 ? j : hit_j0;
+                hit_j1 = j + 1;
+                out->solid_lo[j] = (int16_t)(run0 < out->solid_lo[j] ? run0 : out->solid_lo[j]);
+                out->solid_hi[j] = (int16_t)(run1 > out->solid_hi[j] ? run1 : out->solid_hi[j]);
             }
         }
         if (hit_i1 > 0) {
@@ -1578,8 +1882,13 @@ int render_frame_render(struct renderer *r, const struct render_scene *s, const 
 
     struct ray_rows rr;
     make_rays(c, &rr);
-    draw_ground(s, c, &rr, out);
+    /* Solids first, then the ground and the room only where no solid is. */
+    for (int j = 0; j < h; j++) {
+        memset(out->oid + (size_t)j * (size_t)w, 0, (size_t)w); /* by rows: vector stores, not rep stosb */
+        out->solid_lo[j] = (int16_t)w, out->solid_hi[j] = 0;
+    }
     draw_prims(s, c, &rr, out, &r->boxes, r->exhaustive);
+    draw_ground(s, c, &rr, out);
 
     /* Materials -> Y, U, V with illumination, colour temperature and vignetting. */
     struct render_shade *L = &r->luts;
