@@ -72,6 +72,7 @@ struct cb_plan_params {
     struct cb_market_params market;
     float role_hysteresis; /* s of cost taken off this robot's broadcast C_ES while it is the attacker */
     int keeper_min;        /* robots in play (heard, not penalized, itself included) a goalkeeper needs; fewer: it plays the field */
+    float role_hold_s;     /* s after its last sighting that an attacker which lost the ball keeps bidding its last C_ES; 0 off */
     /* The role factory's recipes: chain[kind] is the ordered action list of
      * role kind (enum cb_action_id, CB_ACTION_NONE ends it early). */
     int chain[CB_PLAN_ROLE_KIND_NUM][CB_PLAN_MAX_CHAIN];

@@ -156,9 +156,12 @@ static int applies_always(const struct cb_plan_params *p, const struct cb_plan_v
     return 1;
 }
 
+/* Beyond the margin with the ball behind: back to the own half. A ball not
+ * known is searched for where it was lost (most often at the feet of a
+ * robot that just pushed it) rather than walked away from. */
 static int applies_return(const struct cb_plan_params *p, const struct cb_plan_view *v)
 {
-    return v->me_valid && v->me.x > p->own_half_margin && (!v->ball_known || v->ball.x < v->me.x);
+    return v->me_valid && v->me.x > p->own_half_margin && v->ball_known && v->ball.x < v->me.x;
 }
 
 static int applies_clear(const struct cb_plan_params *p, const struct cb_plan_view *v)

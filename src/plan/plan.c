@@ -33,6 +33,7 @@ static const struct cb_param_desc plan_params[] = {
     CB_PARAM_I(struct cb_plan_params, "market", "goalkeeper", market.goalkeeper_number, 0, CB_MAX_TEAM),
     CB_PARAM_F(struct cb_plan_params, "market", "role_hysteresis", role_hysteresis, 0.0, 100.0),
     CB_PARAM_I(struct cb_plan_params, "market", "keeper_min", keeper_min, 0, CB_MAX_TEAM),
+    CB_PARAM_F(struct cb_plan_params, "market", "role_hold_s", role_hold_s, 0.0, 60.0),
     CHAIN("goalkeeper", CB_PLAN_ROLE_GOALKEEPER),
     CHAIN("attacker", CB_PLAN_ROLE_ATTACKER),
     CHAIN("defender", CB_PLAN_ROLE_DEFENDER),
@@ -76,7 +77,8 @@ static const int default_chains[CB_PLAN_ROLE_KIND_NUM][CB_PLAN_MAX_CHAIN] = {
     [CB_PLAN_ROLE_GOALKEEPER] = {CB_ACTION_CLEAR_BALL, CB_ACTION_GUARD_GOAL, CB_ACTION_SEARCH_BALL},
     [CB_PLAN_ROLE_ATTACKER] = {CB_ACTION_SHOOT, CB_ACTION_PASS, CB_ACTION_DRIBBLE, CB_ACTION_ALIGN_TO_GOAL,
                                CB_ACTION_GO_TO_BALL, CB_ACTION_SEARCH_BALL},
-    [CB_PLAN_ROLE_DEFENDER] = {CB_ACTION_RETURN_TO_OWN_HALF, CB_ACTION_BLOCK, CB_ACTION_SEARCH_BALL},
+    [CB_PLAN_ROLE_DEFENDER] = {CB_ACTION_RETURN_TO_OWN_HALF, CB_ACTION_DRIBBLE, CB_ACTION_ALIGN_TO_GOAL,
+                               CB_ACTION_BLOCK, CB_ACTION_SEARCH_BALL},
     [CB_PLAN_ROLE_SUPPORTER] = {CB_ACTION_POSITION, CB_ACTION_SEARCH_BALL},
     [CB_PLAN_ROLE_CHASER] = {CB_ACTION_SHOOT, CB_ACTION_DRIBBLE, CB_ACTION_ALIGN_TO_GOAL, CB_ACTION_GO_TO_BALL,
                              CB_ACTION_SEARCH_BALL},
@@ -91,6 +93,7 @@ void cb_plan_default_params(struct cb_plan_params *p)
     cb_market_default_params(&p->market);
     p->role_hysteresis = 2.0f;
     p->keeper_min = 3;
+    p->role_hold_s = 6.0f;
     memcpy(p->chain, default_chains, sizeof p->chain);
     p->kick_dist = 0.25f;
     p->kick_width = 0.07f;
@@ -132,6 +135,20 @@ void cb_plan_init(struct cb_plan *pl, const struct cb_plan_params *p)
     pl->role_kind = CB_PLAN_ROLE_SUPPORTER;
     pl->search_dir = 1;
     pl->cost_es = pl->cost_defender = 1e4f;
+}
+
+/* The attacker that has just lost sight of the ball (under its feet after a
+ * push, or while it steps back to find it) keeps bidding its last C_ES for
+ * role_hold_s after its last sighting: the ball is most likely still at its
+ * feet, and without the hold every push handed the attack to the teammate
+ * farther away (and sent the pusher, now defender, back to its own half). */
+static void hold_lost_bid(struct cb_plan *pl, const struct cb_plan_params *p, const struct cb_plan_view *v,
+                          float last_es)
+{
+    if (pl->role != CB_ROLE_ATTACKER || v->ball_known || !pl->last_ball_at || last_es >= 1e4f)
+        return;
+    if ((float)cb_time_to_s(v->now - pl->last_ball_at) <= p->role_hold_s)
+        pl->cost_es = last_es;
 }
 
 static void stand(const struct cb_plan_params *p, struct cb_motion_request *out)
@@ -209,7 +226,9 @@ void cb_plan_step(struct cb_plan *pl, const struct cb_plan_params *p, int number
         pl->last_ball_at = now;
     }
     v.on_goal_line = percepts ? percepts->on_goal_line : 0;
+    float last_es = pl->cost_es;
     cb_roles_costs(p, &v, pl->role == CB_ROLE_ATTACKER, &pl->cost_es, &pl->cost_defender);
+    hold_lost_bid(pl, p, &v, last_es);
     if (game->penalized || status->fallen) {
         /* No bids while out of play: the others take the roles over. */
         pl->cost_es = pl->cost_defender = 1e4f;

@@ -206,6 +206,20 @@ static void test_return_to_own_half_applies_beyond_the_margin(void **state)
     assert_false(cb_actions_applies(CB_ACTION_RETURN_TO_OWN_HALF, &p, &v));
 }
 
+/* A defender beyond the margin that does not know where the ball is (lost
+ * at its feet after a push) searches for it instead of walking away; one
+ * with the ball ahead of it stays too. */
+static void test_return_to_own_half_does_not_apply_without_a_ball_behind(void **state)
+{
+    (void)state;
+    struct cb_plan_params p = fixture_params();
+    struct cb_plan_view v = fixture_view(3, cb_pose2d_make(1.0f, 0, 0), cb_vec2_make(2.0f, 0));
+    assert_false(cb_actions_applies(CB_ACTION_RETURN_TO_OWN_HALF, &p, &v)); /* ball ahead */
+    v.ball = cb_vec2_make(0.0f, 0.0f);
+    v.ball_known = v.ball_own = 0;
+    assert_false(cb_actions_applies(CB_ACTION_RETURN_TO_OWN_HALF, &p, &v)); /* ball unknown */
+}
+
 static void test_search_turns_and_scans_when_nothing_else_applies(void **state)
 {
     (void)state;
@@ -305,6 +319,7 @@ int main(void)
         cmocka_unit_test(test_go_to_ball_walks_round_a_ball_between_it_and_the_approach),
         cmocka_unit_test(test_block_stands_on_the_own_goal_ball_segment),
         cmocka_unit_test(test_return_to_own_half_applies_beyond_the_margin),
+        cmocka_unit_test(test_return_to_own_half_does_not_apply_without_a_ball_behind),
         cmocka_unit_test(test_search_turns_and_scans_when_nothing_else_applies),
         cmocka_unit_test(test_search_steps_back_from_a_ball_lost_at_the_feet),
         cmocka_unit_test(test_chain_takes_the_first_action_that_applies),

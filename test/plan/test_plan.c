@@ -151,6 +151,41 @@ static void test_role_switches_are_counted(void **state)
     assert_int_equal(c.pl.role_switches, 1);
 }
 
+/* The attacker that loses the ball (under its feet after a push) keeps its
+ * last bid for role_hold_s after its last sighting, then bids nothing. Robot
+ * at (-1, 0) facing +x, ball 1 m ahead at (0, 0): approach point (-0.6, 0),
+ * C_ES = 0.4 m / 0.15 m/s = 2.667 s (aligned, no obstacles). */
+static void test_an_attacker_that_lost_the_ball_holds_its_bid(void **state)
+{
+    (void)state;
+    struct cycle c;
+    cycle_init(&c, CB_GAME_PLAYING);
+    c.p.role_hold_s = 6.0f;
+    see_ball(&c, 1.0f, 0.0f, 1000000);
+    run(&c, 2, 1000000);
+    assert_int_equal(c.pl.role, CB_ROLE_ATTACKER);
+    assert_near(c.pl.cost_es, 0.4 / 0.15, 1e-3);
+    c.world.ball.known = 0;
+    run(&c, 2, 4000000); /* 3 s after the sighting: held */
+    assert_near(c.pl.cost_es, 0.4 / 0.15, 1e-3);
+    assert_int_equal(c.pl.role, CB_ROLE_ATTACKER);
+    run(&c, 2, 7500000); /* 6.5 s: no bid */
+    assert_true(c.pl.cost_es >= 1e4f);
+}
+
+static void test_without_the_hold_a_lost_ball_means_no_bid(void **state)
+{
+    (void)state;
+    struct cycle c;
+    cycle_init(&c, CB_GAME_PLAYING);
+    c.p.role_hold_s = 0.0f;
+    see_ball(&c, 1.0f, 0.0f, 1000000);
+    run(&c, 2, 1000000);
+    c.world.ball.known = 0;
+    run(&c, 2, 1100000);
+    assert_true(c.pl.cost_es >= 1e4f);
+}
+
 /* Two field players (2 near the ball, 3 farther back) and a spotter 4 that
  * only reports the ball, exchanging messages every 33 ms through cb_player;
  * player 2 goes silent at 3 s: player 3 must be the attacker once 2 is
@@ -224,6 +259,8 @@ int main(void)
         cmocka_unit_test(test_player_one_keeps_goal_in_the_market),
         cmocka_unit_test(test_player_one_chases_in_the_chaser_team),
         cmocka_unit_test(test_role_switches_are_counted),
+        cmocka_unit_test(test_an_attacker_that_lost_the_ball_holds_its_bid),
+        cmocka_unit_test(test_without_the_hold_a_lost_ball_means_no_bid),
         cmocka_unit_test(test_a_silent_attackers_role_is_taken_over_after_the_timeout),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

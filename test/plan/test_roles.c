@@ -16,6 +16,26 @@ static void test_factory_builds_the_attacker_chain_of_the_config(void **state)
     assert_int_equal(r.chain[5], CB_ACTION_SEARCH_BALL);
 }
 
+/* The default defender: robot 3 at (-1.5, 0) facing +x, the own goal at
+ * (-3, 0). The ball 0.8 m ahead at (-0.7, 0) is within near_ball (1 m) with
+ * the defender behind it: it lines up to play it (align_to_goal); the ball
+ * at (1.0, 0), 2.5 m away, leaves it blocking. */
+static void test_default_defender_plays_a_ball_that_comes_to_it(void **state)
+{
+    (void)state;
+    struct cb_plan_params p = fixture_params();
+    struct cb_plan_role r;
+    assert_int_equal(cb_roles_make(&p, CB_PLAN_ROLE_DEFENDER, &r), 0);
+    struct cb_plan pl;
+    cb_plan_init(&pl, &p);
+    struct cb_motion_request out;
+    struct cb_plan_view near = fixture_view(3, cb_pose2d_make(-1.5f, 0, 0), cb_vec2_make(-0.7f, 0));
+    near.ball_age_s = 1.0f; /* not fresh enough to push straight away */
+    assert_int_equal(cb_actions_run_chain(r.chain, r.n_chain, &p, &near, &pl, &out), CB_ACTION_ALIGN_TO_GOAL);
+    struct cb_plan_view far = fixture_view(3, cb_pose2d_make(-1.5f, 0, 0), cb_vec2_make(1.0f, 0));
+    assert_int_equal(cb_actions_run_chain(r.chain, r.n_chain, &p, &far, &pl, &out), CB_ACTION_BLOCK);
+}
+
 static void test_factory_stops_a_chain_at_none(void **state)
 {
     (void)state;
@@ -179,6 +199,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_factory_builds_the_attacker_chain_of_the_config),
+        cmocka_unit_test(test_default_defender_plays_a_ball_that_comes_to_it),
         cmocka_unit_test(test_factory_stops_a_chain_at_none),
         cmocka_unit_test(test_factory_refuses_an_unknown_role),
         cmocka_unit_test(test_config_refuses_an_unknown_action_name),
