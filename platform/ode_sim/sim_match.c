@@ -413,15 +413,16 @@ static void play_stats(struct match *m, struct sim_match_result *res)
 {
     struct sim_world *w = &m->world;
     double err[CB_MAX_ROBOTS];
-    int kick[CB_MAX_ROBOTS];
+    int kick[CB_MAX_ROBOTS], action[CB_MAX_ROBOTS];
     for (int r = 0; r < w->n_robots; r++) {
         const struct cb_player *pl = &w->robots[r].player;
         double t[3];
         truth_in_team_frame(m, r, t);
         err[r] = hypot(pl->robot.pose.pose.x - t[0], pl->robot.pose.pose.y - t[1]);
         kick[r] = pl->exchange.request.type == CB_MOTION_KICK;
+        action[r] = pl->plan.action;
     }
-    sim_play_stats_step(&res->play, w, &m->ref, m->team, err, kick, SIM_CYCLE_US * 1e-6);
+    sim_play_stats_step(&res->play, w, &m->ref, m->team, err, kick, action, SIM_CYCLE_US * 1e-6);
 }
 
 static void finish(struct match *m, struct sim_match_result *res)

@@ -13,6 +13,7 @@ void sim_play_stats_init(struct sim_play_stats *s)
     s->touch_window_s = 2.0;
     s->lost_dist = 0.5;
     s->still_speed = 0.02;
+    s->blind_dist = 0.5;
     s->push_robot = -1;
 }
 
@@ -69,7 +70,7 @@ static void touch(struct sim_play_stats *s, const struct sim_world *w, const str
 }
 
 void sim_play_stats_step(struct sim_play_stats *s, const struct sim_world *w, const struct sim_referee *ref,
-                         const int *team, const double *loc_err, const int *kick, double dt)
+                         const int *team, const double *loc_err, const int *kick, const int *action, double dt)
 {
     double ball[2];
     sim_ball_pos(w, ball);
@@ -90,11 +91,15 @@ void sim_play_stats_step(struct sim_play_stats *s, const struct sim_world *w, co
         o->play_s += dt;
         if (w->robots[r].fallen)
             o->fallen_s += dt;
+        else if (action[r] >= 0 && action[r] < CB_ACTION_NUM)
+            o->action_s[action[r]] += dt;
         if (loc_err[r] > s->lost_dist)
             o->lost_s += dt;
         double t[3];
         sim_robot_torso_pose(w, r, t);
         double d = hypot(t[0] - ball[0], t[1] - ball[1]);
+        if (!w->robots[r].fallen && action[r] == CB_ACTION_SEARCH_BALL && d < s->blind_dist)
+            o->search_near_s += dt;
         if (d < s->reach_dist) {
             o->near_s += dt;
             if (!o->was_near)
@@ -129,8 +134,15 @@ void sim_play_stats_print(FILE *f, const struct sim_play_stats *s, int n_robots,
         const struct sim_play_robot *o = &s->robot[r];
         fprintf(f,
                 "play_robot: team=%s number=%d reaches=%d touches=%d touches_fwd=%d push_m=%.1f kicks=%d near_s=%.0f "
-                "fallen_s=%.0f removed_s=%.0f lost_s=%.0f play_s=%.0f\n",
+                "search_near_s=%.0f fallen_s=%.0f removed_s=%.0f lost_s=%.0f play_s=%.0f\n",
                 team[r] ? "away" : "home", number[r], o->reaches, o->touches, o->touches_fwd, o->push_m, o->kicks,
-                o->near_s, o->fallen_s, o->removed_s, o->lost_s, o->play_s);
+                o->near_s, o->search_near_s, o->fallen_s, o->removed_s, o->lost_s, o->play_s);
+    }
+    for (int r = 0; r < n_robots; r++) {
+        fprintf(f, "play_actions: team=%s number=%d", team[r] ? "away" : "home", number[r]);
+        for (int a = 0; a < CB_ACTION_NUM; a++)
+            if (s->robot[r].action_s[a] >= 0.5)
+                fprintf(f, " %s=%.0f", cb_action_names[a], s->robot[r].action_s[a]);
+        fputc('\n', f);
     }
 }

@@ -8,8 +8,11 @@
  *   goal the robot attacks), push_m (the ball's gain towards that goal over
  *   the touch_window_s after its touches), kick requests (new
  *   CB_MOTION_KICK), and the seconds spent fallen, removed (penalized),
- *   lost (localization error above lost_dist while in play) and near the
- *   ball (within reach_dist);
+ *   lost (localization error above lost_dist while in play), near the
+ *   ball (within reach_dist) and searching for a ball within blind_dist
+ *   (the ring round the feet the camera cannot see);
+ *   the seconds each action of the planner acted (up, in play: where the
+ *   time of a robot that is neither fallen nor removed goes);
  *   the ball: seconds in play in each team's half (home = the half the home
  *   team defends) and standing still (slower than still_speed).
  *
@@ -19,6 +22,7 @@
 
 #include <stdio.h>
 
+#include "cb/plan.h"
 #include "sim.h"
 #include "sim_referee.h"
 
@@ -26,6 +30,8 @@ struct sim_play_robot {
     int reaches, touches, touches_fwd, kicks;
     double push_m;                  /* m the ball gained towards the attacked goal after its touches */
     double near_s, fallen_s, removed_s, lost_s, play_s; /* s; play_s: in PLAYING, not removed */
+    double search_near_s;           /* s searching for the ball with it within blind_dist */
+    double action_s[CB_ACTION_NUM]; /* s up and in play that each enum cb_action_id acted */
     int was_near, was_kick;
 };
 
@@ -36,6 +42,7 @@ struct sim_play_stats {
     double touch_window_s;          /* s */
     double lost_dist;               /* m */
     double still_speed;             /* m/s */
+    double blind_dist;              /* m, torso to ball: the camera's blind ring round the feet */
     struct sim_play_robot robot[CB_MAX_ROBOTS];
     double ball_home_half_s, ball_away_half_s, ball_still_s; /* s in PLAYING */
     double last_vel[2];             /* m/s, the ball's velocity a cycle ago */
@@ -45,14 +52,18 @@ struct sim_play_stats {
 };
 
 /* Resets s with the default thresholds (reach 0.3 m, touch within 0.35 m
- * and 0.15 m/s, 2 s window, lost beyond 0.5 m, still below 0.02 m/s). */
+ * and 0.15 m/s, 2 s window, lost beyond 0.5 m, still below 0.02 m/s,
+ * blind ring 0.5 m). */
 void sim_play_stats_init(struct sim_play_stats *s);
 /* One cycle of dt s: the ball and the robots of w under referee ref; team[r]
  * is robot r's team (0 home), loc_err[r] its localization error now (m, <0
- * unknown), kick[r] 1 when its motion request is a kick. */
+ * unknown), kick[r] 1 when its motion request is a kick, action[r] the
+ * enum cb_action_id its planner acted with. */
 void sim_play_stats_step(struct sim_play_stats *s, const struct sim_world *w, const struct sim_referee *ref,
-                         const int *team, const double *loc_err, const int *kick, double dt);
-/* Writes a "play:" line (the ball) and one "play_robot:" line per robot. */
+                         const int *team, const double *loc_err, const int *kick, const int *action, double dt);
+/* Writes a "play:" line (the ball), one "play_robot:" line per robot and
+ * one "play_actions:" line per robot (the seconds of each action that
+ * acted, the actions that never did left out). */
 void sim_play_stats_print(FILE *f, const struct sim_play_stats *s, int n_robots, const int *team, const int *number);
 
 #endif

@@ -25,6 +25,16 @@ done
 echo "$out" | grep -q '^play: ball_home_half_s=[0-9]* ball_away_half_s=[0-9]* ball_still_s=[0-9]*$'; check "play line" $?
 [ "$(echo "$out" | grep -c '^play_robot: .* touches=[0-9]* touches_fwd=[0-9]* push_m=.* fallen_s=[0-9]* removed_s=[0-9]* lost_s=[0-9]*')" = 4 ]
 check "one play_robot line per robot" $?
+[ "$(echo "$out" | grep -c '^play_actions: team=[a-z]* number=[0-9]* [a-z_]*=[0-9]*')" = 4 ]
+check "one play_actions line per robot" $?
+# Where an up robot's time goes: its actions' seconds add up to its play_s
+# less fallen_s (each printed to the second, actions under 0.5 s left out).
+echo "$out" | awk '/^play_robot:/ { for (i = 2; i <= NF; i++) { split($i, kv, "="); f[kv[1]] = kv[2] }
+    up[n++] = f["play_s"] - f["fallen_s"] }
+  /^play_actions:/ { s = 0; for (i = 4; i <= NF; i++) { split($i, kv, "="); s += kv[2] }
+    d = s - up[m++]; if (d < -4 || d > 4) bad = 1 }
+  END { exit bad || m != 4 }'
+check "action seconds add up to the time up in play" $?
 echo "$out" | grep '^robot: team=home number=2' | grep -qv 'msgs_sent=0 '; check "market robots send team messages" $?
 echo "$out" | grep '^robot: team=away number=2' | grep -q 'msgs_sent=0 '; check "chaser robots send none" $?
 echo "$out" | grep '^robot: team=home number=1' | grep -q 'gc_ignored=[1-9]'; check "bad GC packets are ignored and counted" $?
