@@ -95,9 +95,9 @@ struct cb_plan_params {
     float block_frac;      /* 0..1: the defender's point on the own-goal -> ball segment */
     float own_half_margin; /* m: the defender returns when beyond this into the opponent half */
     float search_turn;     /* -1..1: turn command while searching */
-    float blind_dist;      /* m: a ball lost closer than this is under the camera: step back to see it */
-    float back_off_s;      /* s after losing such a ball that the robot steps back; also per search_period */
-    float search_period;   /* s: the search turns, then steps back back_off_s, every period */
+    float blind_dist;      /* m: a ball lost closer than this is in the blind ring round the feet: walk out to see it */
+    float back_off_s;      /* s after losing such a ball that the robot walks out (forward facing the opponent half, else back); also per search_period */
+    float search_period;   /* s: the search turns, then walks out back_off_s, every period */
     /* Skills. */
     float avoid_radius;    /* m: obstacles closer than this to the path are walked round */
     float turn_gain;       /* command per rad for turn_to */

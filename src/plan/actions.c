@@ -283,22 +283,31 @@ static void act_position(const struct cb_plan_params *p, const struct cb_plan_vi
     head_on_ball(p, v, out);
 }
 
+/* Away from a ball lost within the camera's blind ring: forward when the
+ * robot faces the opponent half (fast, and a ball still at its feet goes
+ * the right way), else back (the CPG walk's backward steps are 5x slower). */
+static void escape(const struct cb_plan_view *v, struct cb_motion_request *out)
+{
+    out->walk.vx = v->me_valid && fabsf(v->me.theta) < 0.5f * CB_PI ? 1.0f : -0.6f;
+}
+
 static void act_search(const struct cb_plan_params *p, const struct cb_plan_view *v, struct cb_plan *pl,
                        struct cb_motion_request *out)
 {
     walk(out);
-    /* Lost at the feet, below the camera's view: step back and look down. */
+    /* Lost within the blind ring round the feet, where no head angle sees
+     * it: get out of the ring, looking where it was. */
     if (pl->last_ball_at && cb_vec2_norm(pl->last_ball_rel) < p->blind_dist &&
         (float)cb_time_to_s(v->now - pl->last_ball_at) < p->back_off_s + p->ball_timeout) {
-        out->walk.vx = -0.6f;
+        escape(v, out);
         cb_skills_track_ball(p, pl->last_ball_rel, &out->head);
         return;
     }
     /* Turning on the spot never finds a ball closer than the camera sees:
-     * every search_period the robot also steps back for a while. */
+     * every search_period the robot also moves for a while. */
     float phase = fmodf((float)cb_time_to_s(v->now), p->search_period);
     if (phase > p->search_period - p->back_off_s) {
-        out->walk.vx = -0.6f;
+        escape(v, out);
         cb_skills_scan(p, 0, &out->head);
         return;
     }

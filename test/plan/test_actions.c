@@ -235,7 +235,10 @@ static void test_search_turns_and_scans_when_nothing_else_applies(void **state)
     assert_int_equal(out.head.mode, CB_HEAD_SCAN_BALL);
 }
 
-static void test_search_steps_back_from_a_ball_lost_at_the_feet(void **state)
+/* A ball lost within the blind ring round the feet: the robot walks out of
+ * the ring, forward when it faces the opponent half, looking where the ball
+ * was; long after, it turns and scans, and every search_period moves again. */
+static void test_search_walks_out_of_the_blind_ring_facing_the_opponent_half(void **state)
 {
     (void)state;
     struct cb_plan_params p = fixture_params();
@@ -247,16 +250,34 @@ static void test_search_steps_back_from_a_ball_lost_at_the_feet(void **state)
     pl.last_ball_at = 1000000;
     struct cb_motion_request out;
     cb_actions_act(CB_ACTION_SEARCH_BALL, &p, &v, &pl, &out);
-    assert_true(out.walk.vx < 0.0f);
+    assert_near(out.walk.vx, 1.0, 1e-6);
     assert_near(out.walk.vturn, 0.0, 1e-6);
     assert_int_equal(out.head.mode, CB_HEAD_LOOK_AT);
     v.now = 1000000 + 6000000; /* long gone: turn and scan (7 s into the 10 s period) */
     cb_actions_act(CB_ACTION_SEARCH_BALL, &p, &v, &pl, &out);
     assert_near(out.walk.vx, 0.0, 1e-6);
     assert_true(fabsf(out.walk.vturn) > 0.0f);
-    v.now = 9500000; /* 9.5 s into the period: the periodic step back */
+    v.now = 9500000; /* 9.5 s into the period: the periodic move */
+    cb_actions_act(CB_ACTION_SEARCH_BALL, &p, &v, &pl, &out);
+    assert_near(out.walk.vx, 1.0, 1e-6);
+}
+
+/* Facing its own half, the robot backs out of the ring instead: forward
+ * would push a ball still at its feet towards its own goal. */
+static void test_search_backs_out_of_the_blind_ring_facing_the_own_half(void **state)
+{
+    (void)state;
+    struct cb_plan_params p = fixture_params();
+    struct cb_plan pl = fresh_plan(&p);
+    struct cb_plan_view v = fixture_view(2, cb_pose2d_make(0, 0, 2.5f), cb_vec2_make(0, 0));
+    v.ball_known = v.ball_own = 0;
+    v.now = 2000000;
+    pl.last_ball_rel = cb_vec2_make(0.3f, 0.0f);
+    pl.last_ball_at = 1000000;
+    struct cb_motion_request out;
     cb_actions_act(CB_ACTION_SEARCH_BALL, &p, &v, &pl, &out);
     assert_true(out.walk.vx < 0.0f);
+    assert_int_equal(out.head.mode, CB_HEAD_LOOK_AT);
 }
 
 static void test_chain_takes_the_first_action_that_applies(void **state)
@@ -321,7 +342,8 @@ int main(void)
         cmocka_unit_test(test_return_to_own_half_applies_beyond_the_margin),
         cmocka_unit_test(test_return_to_own_half_does_not_apply_without_a_ball_behind),
         cmocka_unit_test(test_search_turns_and_scans_when_nothing_else_applies),
-        cmocka_unit_test(test_search_steps_back_from_a_ball_lost_at_the_feet),
+        cmocka_unit_test(test_search_walks_out_of_the_blind_ring_facing_the_opponent_half),
+        cmocka_unit_test(test_search_backs_out_of_the_blind_ring_facing_the_own_half),
         cmocka_unit_test(test_chain_takes_the_first_action_that_applies),
         cmocka_unit_test(test_chain_where_none_applies_stands),
         cmocka_unit_test(test_ready_position_walks_to_the_kickoff_spot),
