@@ -90,7 +90,7 @@ struct cb_plan_params {
     float ball_timeout;    /* s: own ball estimate older than this is not used */
     int goal_seen_frames;  /* camera frames: both opponent posts seen within this put the goal where they are; 0 never */
     float team_ball_timeout; /* s: a teammate's ball older than this is not used */
-    float team_ball_near;  /* m: a teammate's ball closer to me than this is searched for, not walked to */
+    float team_ball_near;  /* m: a teammate's ball closer to me than this is searched for, not used; 0: always used */
     float support_dist;    /* m: the supporter's distance behind and beside the ball */
     float block_frac;      /* 0..1: the defender's point on the own-goal -> ball segment */
     float own_half_margin; /* m: the defender returns when beyond this into the opponent half */

@@ -108,7 +108,7 @@ void cb_plan_default_params(struct cb_plan_params *p)
     p->ball_timeout = 3.0f;
     p->goal_seen_frames = 15;
     p->team_ball_timeout = 2.0f;
-    p->team_ball_near = 1.0f;
+    p->team_ball_near = 0.0f;
     p->support_dist = 1.0f;
     p->block_frac = 0.65f;
     p->own_half_margin = 0.3f;

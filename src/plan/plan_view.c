@@ -95,8 +95,9 @@ void cb_plan_view_build(const struct cb_plan_params *p, int number, cb_time_us n
         v->ball = cb_pose2d_transform(v->me, v->ball_rel);
     } else if (team_ball(p, number, team, &v->ball)) {
         v->ball_rel = cb_pose2d_inverse_transform(v->me, v->ball);
-        /* A ball the team puts close to me that I do not see myself says
-         * more about my pose than about the ball: look for it instead. */
+        /* A teammate's ball close to me that I do not see is most often in
+         * the blind ring round my feet; team_ball_near > 0 searches for it
+         * instead (when poses are poor, it says more of mine than of it). */
         v->ball_known = cb_vec2_norm(v->ball_rel) > p->team_ball_near;
     }
     mates(number, team, v);

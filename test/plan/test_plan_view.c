@@ -69,14 +69,22 @@ static void test_teammate_ball_when_the_own_one_is_old(void **state)
     assert_near(v.ball_rel.y, -1.5, 1e-5);
 }
 
-static void test_teammate_ball_close_by_is_searched_for(void **state)
+/* By default a teammate's ball at my feet is taken (it is most often in
+ * the blind ring round them, where I cannot see it); with team_ball_near
+ * set, one closer than that is searched for instead. */
+static void test_teammate_ball_close_by_is_used_by_default(void **state)
 {
     (void)state;
     struct cb_plan_params p = fixture_params();
     struct inputs in;
     inputs_init(&in);
-    mate(&in, 3, 0, 0, 1, -1.0f, 0.6f, 0.1f); /* 0.6 m from me (at (-1, 0)), team_ball_near 1 m */
+    mate(&in, 3, 0, 0, 1, -1.0f, 0.6f, 0.1f); /* 0.6 m from me (at (-1, 0)) */
     struct cb_plan_view v;
+    cb_plan_view_build(&p, 2, 1000000, &in.game, &in.world, &in.pose, &in.team, &v);
+    assert_true(v.ball_known);
+    assert_false(v.ball_own);
+    assert_near(cb_vec2_norm(v.ball_rel), 0.6, 1e-5);
+    p.team_ball_near = 1.0f;
     cb_plan_view_build(&p, 2, 1000000, &in.game, &in.world, &in.pose, &in.team, &v);
     assert_false(v.ball_known);
 }
@@ -160,7 +168,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_own_ball_is_put_in_the_field_frame),
         cmocka_unit_test(test_teammate_ball_when_the_own_one_is_old),
-        cmocka_unit_test(test_teammate_ball_close_by_is_searched_for),
+        cmocka_unit_test(test_teammate_ball_close_by_is_used_by_default),
         cmocka_unit_test(test_the_goal_is_where_both_its_posts_were_just_seen),
         cmocka_unit_test(test_no_ball_anywhere),
         cmocka_unit_test(test_fallen_teammates_are_obstacles_but_not_mates),
