@@ -58,6 +58,15 @@ struct cb_goal_target_percept {
     float confidence;                  /* 0..1 */
 };
 
+/* Another robot, from its team marker (src/vision/robot_percept.c). */
+struct cb_robot_percept {
+    struct cb_vec2 pos; /* m, robot frame on the ground */
+    float dist;         /* m */
+    float bearing;      /* rad */
+    int team;           /* enum cb_team_color of its marker */
+    int16_t lines;      /* scanlines that saw it */
+};
+
 struct cb_percepts {
     cb_time_us stamp;
     uint32_t frame;
@@ -74,6 +83,8 @@ struct cb_percepts {
     struct cb_goal_target_percept goal_target;
     int goal_target_known;
     int on_goal_line; /* goalkeeper: own post -> corner -> corner -> own post seen in one scan */
+    struct cb_robot_percept robots[CB_MAX_ROBOT_PERCEPTS];
+    int n_robots;
 };
 
 #endif

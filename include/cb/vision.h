@@ -25,6 +25,7 @@
 #include "cb/line_percept.h"
 #include "cb/image.h"
 #include "cb/percepts.h"
+#include "cb/robot_percept.h"
 #include "cb/scanlines.h"
 
 #ifdef __cplusplus
@@ -38,6 +39,7 @@ struct cb_vision_params {
     struct cb_line_params line;
     struct cb_goal_target_params target;
     struct cb_goal_line_params goal_line;
+    struct cb_robot_params robot;
     struct cb_distance_params distance; /* config/distance.ini (cb_distance_param_table) */
 };
 

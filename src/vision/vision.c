@@ -49,6 +49,11 @@ static const struct cb_param_desc vision_params[] = {
     CB_PARAM_I(struct cb_vision_params, "goal_target", "window", target.window, 0, 16),
     CB_PARAM_F(struct cb_vision_params, "goal_line", "window", goal_line.window_s, 0.1, 60.0),
     CB_PARAM_F(struct cb_vision_params, "goal_line", "hold", goal_line.hold_s, 0.0, 60.0),
+    CB_PARAM_F(struct cb_vision_params, "robots", "marker_height", robot.marker_height, 0.0, 1.0),
+    CB_PARAM_F(struct cb_vision_params, "robots", "marker_radius", robot.marker_radius, 0.0, 0.5),
+    CB_PARAM_F(struct cb_vision_params, "robots", "cluster_dist", robot.cluster_dist, 0.01, 2.0),
+    CB_PARAM_F(struct cb_vision_params, "robots", "max_dist", robot.max_dist, 0.1, 20.0),
+    CB_PARAM_I(struct cb_vision_params, "robots", "min_lines", robot.min_lines, 1, CB_MAX_SCANLINES),
 };
 
 const struct cb_param_table cb_vision_param_table = {
@@ -77,6 +82,7 @@ void cb_vision_default_params(struct cb_vision_params *p)
     cb_line_default_params(&p->line);
     cb_goal_target_default_params(&p->target);
     cb_goal_line_default_params(&p->goal_line);
+    cb_robot_default_params(&p->robot);
     cb_distance_default_params(&p->distance);
 }
 
@@ -136,4 +142,5 @@ void cb_vision_step(struct cb_vision *v, const struct cb_vision_params *p, const
     out->goal_target_known = cb_goal_target_detect(&p->target, &v->goals, v->opponent_goal_yellow, camera, image,
                                                    &v->table, &out->goal_target);
     out->on_goal_line = cb_goal_line_step(&v->goal_line, &p->goal_line, out, !v->opponent_goal_yellow);
+    out->n_robots = cb_robot_detect(&p->robot, &v->scan, camera, out->balls, out->n_balls, out->robots, CB_MAX_ROBOT_PERCEPTS);
 }

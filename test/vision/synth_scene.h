@@ -132,6 +132,8 @@ static inline void synth_class_yuv(int cls, uint8_t yuv[3])
     case CB_COLOR_WHITE: yuv[0] = 200, yuv[1] = 130, yuv[2] = 130; break;
     case CB_COLOR_BLUE: yuv[0] = 90, yuv[1] = 150, yuv[2] = 100; break;
     case CB_COLOR_YELLOW: yuv[0] = 150, yuv[1] = 80, yuv[2] = 150; break;
+    case CB_COLOR_ROBOT_BLUE: yuv[0] = 60, yuv[1] = 170, yuv[2] = 110; break;
+    case CB_COLOR_RED: yuv[0] = 80, yuv[1] = 110, yuv[2] = 190; break;
     default: yuv[0] = 40, yuv[1] = 130, yuv[2] = 130; break;
     }
 }
@@ -149,6 +151,10 @@ static inline void synth_scene_table(struct cb_colortable *t)
         t->cls[cb_colortable_index(y, c[1], c[2])] = CB_COLOR_BLUE;
         synth_class_yuv(CB_COLOR_YELLOW, c);
         t->cls[cb_colortable_index(y, c[1], c[2])] = CB_COLOR_YELLOW;
+        synth_class_yuv(CB_COLOR_ROBOT_BLUE, c);
+        t->cls[cb_colortable_index(y, c[1], c[2])] = CB_COLOR_ROBOT_BLUE;
+        synth_class_yuv(CB_COLOR_RED, c);
+        t->cls[cb_colortable_index(y, c[1], c[2])] = CB_COLOR_RED;
         synth_class_yuv(CB_COLOR_WHITE, c);
         if (y >= 160)
             t->cls[cb_colortable_index(y, c[1], c[2])] = CB_COLOR_WHITE;
