@@ -93,6 +93,8 @@ struct cb_plan_params {
     float team_ball_near;  /* m: a teammate's ball closer to me than this is searched for, not used; 0: always used */
     float support_dist;    /* m: the supporter's distance behind and beside the ball */
     float block_frac;      /* 0..1: the defender's point on the own-goal -> ball segment */
+    float block_min_dist;  /* m: ... but at least this far from the ball (outside the camera's blind ring) */
+    float watch_s;         /* s: a ball lost this recently is still blocked (watched) where it was last known */
     float own_half_margin; /* m: the defender returns when beyond this into the opponent half */
     float search_turn;     /* -1..1: turn command while searching */
     float blind_dist;      /* m: a ball lost closer than this is in the blind ring round the feet: walk out to see it */
@@ -100,6 +102,8 @@ struct cb_plan_params {
     float search_period;   /* s: the search turns, then walks out back_off_s, every period */
     /* Skills. */
     float avoid_radius;    /* m: obstacles closer than this to the path are walked round */
+    float robot_memory_s;  /* s a robot seen stays an obstacle */
+    float robot_range;     /* m: robots seen farther than this are not remembered */
     float turn_gain;       /* command per rad for turn_to */
     /* The walk's envelope, what the walk engine does without falling (the
      * CPG walk of walk.ini today: forward and turning, no sideways). */
@@ -125,6 +129,11 @@ struct cb_plan {
     int search_dir;        /* +1 / -1: the way the search turns */
     struct cb_vec2 last_ball_rel; /* m, robot frame, at the last own sighting */
     cb_time_us last_ball_at;      /* when; 0 never */
+    struct cb_vec2 last_ball_field; /* m, field frame, where the ball was last known (own or a teammate's) */
+    struct cb_vec2 seen_robots[CB_MAX_OBSTACLES]; /* m, field frame: robots seen (vision's robot percepts) */
+    cb_time_us seen_robots_at[CB_MAX_OBSTACLES];  /* when each was last seen */
+    int n_seen_robots;
+    cb_time_us last_ball_field_at;  /* when; 0 never */
     cb_time_us kick_since; /* when the kick now running was asked for, 0 none */
     cb_time_us charge_until; /* the push under way ends then; 0 none */
     cb_time_us ball_void_before; /* own ball sightings older than this are not used (the ball went under the camera in a push) */

@@ -36,6 +36,8 @@ struct cb_plan_view {
     int ball_own;                /* the ball comes from this robot's own world model */
     float ball_age_s;            /* s since the own world model last saw the ball (ball_own) */
     int charging;                /* a push (cb_plan.charge_until) is under way */
+    struct cb_vec2 ball_last;    /* m, field frame: where the ball was last known (own or a teammate's) */
+    float ball_last_age_s;       /* s since then; < 0 never known */
     struct cb_vec2 goal_opp;     /* m, centre of the goal attacked (where its posts were just seen, when they were) */
     int goal_seen;               /* goal_opp comes from both its posts seen within goal_seen_frames */
     struct cb_vec2 goal_own;     /* m, centre of the goal defended */
@@ -46,6 +48,12 @@ struct cb_plan_view {
     float mate_cost_es[CB_MAX_TEAM];
     struct cb_vec2 obstacles[CB_MAX_TEAM];
     int n_obstacles;
+    /* What the walk goes round: the teammates, the robots this one saw in
+     * the last robot_memory_s (cb_plan.seen_robots), and in go_round_ball
+     * the ball. The market's costs keep to the teammates, which every
+     * teammate knows alike, so that all compute the same assignment. */
+    struct cb_vec2 avoid[CB_MAX_TEAM + CB_MAX_OBSTACLES + 1];
+    int n_avoid;
     int pass_to;                 /* market decision: 0 shoot, else the player to pass to */
     int on_goal_line;            /* goalkeeper: the on-goal-line percept */
     int our_kickoff;

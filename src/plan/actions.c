@@ -225,8 +225,8 @@ static void go_round_ball(const struct cb_plan_params *p, const struct cb_plan_v
                           struct cb_motion_request *out)
 {
     struct cb_plan_view w = *v;
-    if (w.n_obstacles < CB_MAX_TEAM)
-        w.obstacles[w.n_obstacles++] = v->ball;
+    if (w.n_avoid < CB_MAX_TEAM + CB_MAX_OBSTACLES + 1)
+        w.avoid[w.n_avoid++] = v->ball;
     go(p, &w, pose, out);
 }
 
@@ -259,13 +259,41 @@ static void act_align(const struct cb_plan_params *p, const struct cb_plan_view 
     head_on_ball(p, v, out);
 }
 
+/* The defender's spot: block_frac of the way from the own goal to the
+ * ball, but block_min_dist from the ball at least, where its camera sees
+ * the ball even when the attacker, at the ball, does not. */
+static struct cb_vec2 block_spot(const struct cb_plan_params *p, struct cb_vec2 goal, struct cb_vec2 ball)
+{
+    struct cb_vec2 d = cb_vec2_sub(ball, goal);
+    float len = cb_vec2_norm(d);
+    float back = (1.0f - p->block_frac) * len;
+    if (back < p->block_min_dist)
+        back = p->block_min_dist < len ? p->block_min_dist : len;
+    return len > 1e-6f ? cb_vec2_sub(ball, cb_vec2_scale(d, back / len)) : goal;
+}
+
+/* A ball nobody sees any more was last known within watch_s. */
+static int watching(const struct cb_plan_params *p, const struct cb_plan_view *v)
+{
+    return !v->ball_known && v->ball_last_age_s >= 0.0f && v->ball_last_age_s <= p->watch_s;
+}
+
+static int applies_block(const struct cb_plan_params *p, const struct cb_plan_view *v)
+{
+    return v->ball_known || watching(p, v);
+}
+
 static void act_block(const struct cb_plan_params *p, const struct cb_plan_view *v, struct cb_plan *pl,
                       struct cb_motion_request *out)
 {
     (void)pl;
-    struct cb_vec2 at = cb_vec2_add(v->goal_own, cb_vec2_scale(cb_vec2_sub(v->ball, v->goal_own), p->block_frac));
-    go(p, v, cb_pose2d_make(at.x, at.y, cb_vec2_angle(cb_vec2_sub(v->ball, at))), out);
-    head_on_ball(p, v, out);
+    struct cb_vec2 ball = v->ball_known ? v->ball : v->ball_last;
+    struct cb_vec2 at = block_spot(p, v->goal_own, ball);
+    go(p, v, cb_pose2d_make(at.x, at.y, cb_vec2_angle(cb_vec2_sub(ball, at))), out);
+    if (v->ball_known)
+        cb_skills_track_ball(p, v->ball_rel, &out->head);
+    else
+        cb_skills_track_ball(p, cb_pose2d_inverse_transform(v->me, ball), &out->head);
 }
 
 /* The supporter's spot: support_dist from the ball towards the own goal and
@@ -283,12 +311,25 @@ static void act_position(const struct cb_plan_params *p, const struct cb_plan_vi
     head_on_ball(p, v, out);
 }
 
-/* Away from a ball lost within the camera's blind ring: forward when the
- * robot faces the opponent half (fast, and a ball still at its feet goes
- * the right way), else back (the CPG walk's backward steps are 5x slower). */
-static void escape(const struct cb_plan_view *v, struct cb_motion_request *out)
+/* A robot to avoid within two avoid radii ahead, 45 degrees either side:
+ * walking forward would run into it (every fall in a match is two robots
+ * walking into each other). */
+static int robot_ahead(const struct cb_plan_params *p, const struct cb_plan_view *v)
 {
-    out->walk.vx = v->me_valid && fabsf(v->me.theta) < 0.5f * CB_PI ? 1.0f : -0.6f;
+    for (int i = 0; i < v->n_avoid; i++) {
+        struct cb_vec2 rel = cb_pose2d_inverse_transform(v->me, v->avoid[i]);
+        if (rel.x > 0.0f && cb_vec2_norm(rel) < 2.0f * p->avoid_radius && fabsf(rel.y) < rel.x)
+            return 1;
+    }
+    return 0;
+}
+
+/* Away from a ball lost within the camera's blind ring: forward when the
+ * robot faces the opponent half with no robot ahead (fast, and a ball
+ * still at its feet goes the right way), else back (the CPG walk's backward steps are 5x slower). */
+static void escape(const struct cb_plan_params *p, const struct cb_plan_view *v, struct cb_motion_request *out)
+{
+    out->walk.vx = v->me_valid && fabsf(v->me.theta) < 0.5f * CB_PI && !robot_ahead(p, v) ? 1.0f : -0.6f;
 }
 
 static void act_search(const struct cb_plan_params *p, const struct cb_plan_view *v, struct cb_plan *pl,
@@ -299,7 +340,7 @@ static void act_search(const struct cb_plan_params *p, const struct cb_plan_view
      * it: get out of the ring, looking where it was. */
     if (pl->last_ball_at && cb_vec2_norm(pl->last_ball_rel) < p->blind_dist &&
         (float)cb_time_to_s(v->now - pl->last_ball_at) < p->back_off_s + p->ball_timeout) {
-        escape(v, out);
+        escape(p, v, out);
         cb_skills_track_ball(p, pl->last_ball_rel, &out->head);
         return;
     }
@@ -307,7 +348,7 @@ static void act_search(const struct cb_plan_params *p, const struct cb_plan_view
      * every search_period the robot also moves for a while. */
     float phase = fmodf((float)cb_time_to_s(v->now), p->search_period);
     if (phase > p->search_period - p->back_off_s) {
-        escape(v, out);
+        escape(p, v, out);
         cb_skills_scan(p, 0, &out->head);
         return;
     }
@@ -374,7 +415,7 @@ static const struct action actions[CB_ACTION_NUM] = {
     [CB_ACTION_DRIBBLE] = {applies_dribble, act_dribble},
     [CB_ACTION_ALIGN_TO_GOAL] = {applies_near_ball, act_align},
     [CB_ACTION_GO_TO_BALL] = {applies_ball_known, act_go_to_ball},
-    [CB_ACTION_BLOCK] = {applies_ball_known, act_block},
+    [CB_ACTION_BLOCK] = {applies_block, act_block},
     [CB_ACTION_POSITION] = {applies_ball_known, act_position},
     [CB_ACTION_SEARCH_BALL] = {applies_always, act_search},
     [CB_ACTION_RETURN_TO_OWN_HALF] = {applies_return, act_return},

@@ -55,12 +55,16 @@ static const struct cb_param_desc plan_params[] = {
     CB_PARAM_F(struct cb_plan_params, "actions", "team_ball_near", team_ball_near, 0.0, 10.0),
     CB_PARAM_F(struct cb_plan_params, "actions", "support_dist", support_dist, 0.1, 5.0),
     CB_PARAM_F(struct cb_plan_params, "actions", "block_frac", block_frac, 0.0, 1.0),
+    CB_PARAM_F(struct cb_plan_params, "actions", "block_min_dist", block_min_dist, 0.0, 5.0),
+    CB_PARAM_F(struct cb_plan_params, "actions", "watch_s", watch_s, 0.0, 120.0),
     CB_PARAM_F(struct cb_plan_params, "actions", "own_half_margin", own_half_margin, -3.0, 3.0),
     CB_PARAM_F(struct cb_plan_params, "actions", "search_turn", search_turn, 0.0, 1.0),
     CB_PARAM_F(struct cb_plan_params, "actions", "blind_dist", blind_dist, 0.0, 2.0),
     CB_PARAM_F(struct cb_plan_params, "actions", "back_off_s", back_off_s, 0.0, 30.0),
     CB_PARAM_F(struct cb_plan_params, "actions", "search_period", search_period, 1.0, 120.0),
     CB_PARAM_F(struct cb_plan_params, "skills", "avoid_radius", avoid_radius, 0.0, 2.0),
+    CB_PARAM_F(struct cb_plan_params, "skills", "robot_memory_s", robot_memory_s, 0.0, 60.0),
+    CB_PARAM_F(struct cb_plan_params, "skills", "robot_range", robot_range, 0.0, 10.0),
     CB_PARAM_F(struct cb_plan_params, "skills", "turn_gain", turn_gain, 0.01, 20.0),
     CB_PARAM_F(struct cb_plan_params, "skills", "max_vx", max_vx, 0.0, 1.0),
     CB_PARAM_F(struct cb_plan_params, "skills", "max_vy", max_vy, 0.0, 1.0),
@@ -111,12 +115,16 @@ void cb_plan_default_params(struct cb_plan_params *p)
     p->team_ball_near = 0.0f;
     p->support_dist = 1.0f;
     p->block_frac = 0.65f;
+    p->block_min_dist = 0.8f;
+    p->watch_s = 10.0f;
     p->own_half_margin = 0.3f;
     p->search_turn = 0.6f;
     p->blind_dist = 0.5f;
     p->back_off_s = 2.0f;
     p->search_period = 5.0f;
     p->avoid_radius = 0.35f;
+    p->robot_memory_s = 1.5f;
+    p->robot_range = 2.0f;
     p->turn_gain = 1.5f;
     p->max_vx = 1.0f;
     p->max_vy = 0.0f;
@@ -193,6 +201,48 @@ static void play(struct cb_plan *pl, const struct cb_plan_params *p, struct cb_p
     pl->action = cb_actions_run_chain(role.chain, role.n_chain, p, v, pl, out);
 }
 
+/* Keeps the robots vision saw within robot_range (field frame) for
+ * robot_memory_s: one seen again within 0.4 m of where it was is moved
+ * there; a full memory gives up its oldest. */
+static void remember_robots(struct cb_plan *pl, const struct cb_plan_params *p, const struct cb_plan_view *v,
+                            const struct cb_percepts *percepts, cb_time_us now)
+{
+    int n = 0;
+    for (int i = 0; i < pl->n_seen_robots; i++)
+        if ((float)cb_time_to_s(now - pl->seen_robots_at[i]) <= p->robot_memory_s) {
+            pl->seen_robots[n] = pl->seen_robots[i];
+            pl->seen_robots_at[n++] = pl->seen_robots_at[i];
+        }
+    pl->n_seen_robots = n;
+    if (!percepts || !v->me_valid)
+        return;
+    for (int i = 0; i < percepts->n_robots; i++) {
+        if (percepts->robots[i].dist > p->robot_range)
+            continue;
+        struct cb_vec2 at = cb_pose2d_transform(v->me, percepts->robots[i].pos);
+        int k = 0, oldest = 0;
+        while (k < pl->n_seen_robots && cb_vec2_dist(pl->seen_robots[k], at) > 0.4f) {
+            if (pl->seen_robots_at[k] < pl->seen_robots_at[oldest])
+                oldest = k;
+            k++;
+        }
+        if (k == pl->n_seen_robots) {
+            if (pl->n_seen_robots < CB_MAX_OBSTACLES)
+                pl->n_seen_robots++;
+            else
+                k = oldest;
+        }
+        pl->seen_robots[k] = at;
+        pl->seen_robots_at[k] = now;
+    }
+}
+
+static void add_seen_robots(const struct cb_plan *pl, struct cb_plan_view *v)
+{
+    for (int i = 0; i < pl->n_seen_robots && v->n_avoid < CB_MAX_TEAM + CB_MAX_OBSTACLES; i++)
+        v->avoid[v->n_avoid++] = pl->seen_robots[i];
+}
+
 void cb_plan_step(struct cb_plan *pl, const struct cb_plan_params *p, int number, cb_time_us now,
                   const struct cb_game *game, const struct cb_percepts *percepts, const struct cb_world *world, const struct cb_pose_estimate *pose,
                   const struct cb_motion_status *status, struct cb_team *team, struct cb_motion_request *out)
@@ -206,6 +256,8 @@ void cb_plan_step(struct cb_plan *pl, const struct cb_plan_params *p, int number
     out->stamp = now;
     stand(p, out);
     cb_plan_view_build(p, number, now, game, world, pose, team, &v);
+    remember_robots(pl, p, &v, percepts, now);
+    add_seen_robots(pl, &v);
     if (game->state != CB_GAME_PLAYING || game->penalized || status->fallen)
         pl->charge_until = 0;
     if (pl->charge_until && now >= pl->charge_until) {
@@ -219,6 +271,12 @@ void cb_plan_step(struct cb_plan *pl, const struct cb_plan_params *p, int number
         v.ball_own = v.ball_known = 0;
         v.ball_rel = cb_vec2_make(0.0f, 0.0f);
     }
+    if (v.ball_known) {
+        pl->last_ball_field = v.ball;
+        pl->last_ball_field_at = now;
+    }
+    v.ball_last = pl->last_ball_field;
+    v.ball_last_age_s = pl->last_ball_field_at ? (float)cb_time_to_s(now - pl->last_ball_field_at) : -1.0f;
     if (v.ball_own && world->ball.frames_unseen <= 0) {
         /* A lost ball is searched for where it was last seen. */
         pl->search_dir = v.ball_rel.y >= 0.0f ? 1 : -1;

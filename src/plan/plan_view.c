@@ -29,12 +29,13 @@ static int team_ball(const struct cb_plan_params *p, int number, const struct cb
 
 static void mates(int number, const struct cb_team *team, struct cb_plan_view *v)
 {
-    v->n_mates = v->n_obstacles = 0;
+    v->n_mates = v->n_obstacles = v->n_avoid = 0;
     for (int i = 0; i < CB_MAX_TEAM; i++) {
         const struct cb_teammate *m = &team->mates[i];
         if (!m->active || i + 1 == number)
             continue;
         v->obstacles[v->n_obstacles++] = cb_vec2_make(m->last.pose.x, m->last.pose.y);
+        v->avoid[v->n_avoid++] = cb_vec2_make(m->last.pose.x, m->last.pose.y);
         if (m->last.penalized || m->last.fallen)
             continue;
         v->mate_number[v->n_mates] = i + 1;
@@ -73,6 +74,7 @@ void cb_plan_view_build(const struct cb_plan_params *p, int number, cb_time_us n
 {
     const struct cb_field *f = &cb_field_2008;
     memset(v, 0, sizeof *v);
+    v->ball_last_age_s = -1.0f; /* the planner fills the last known ball in */
     v->now = now;
     v->number = number;
     v->me = pose->pose;

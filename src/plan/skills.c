@@ -63,7 +63,7 @@ int cb_skills_walk_to(const struct cb_plan_params *p, const struct cb_plan_view 
         wp.far = 0.15f;
     }
     struct cb_vec2 from = cb_vec2_make(v->me.x, v->me.y), to = cb_vec2_make(target.x, target.y);
-    struct cb_vec2 w = cb_skills_waypoint(p, from, to, v->obstacles, v->n_obstacles);
+    struct cb_vec2 w = cb_skills_waypoint(p, from, to, v->avoid, v->n_avoid);
     if (w.x != to.x || w.y != to.y) {
         /* Head for the waypoint facing along the way; never "arrived" there. */
         struct cb_pose2d via = cb_pose2d_make(w.x, w.y, cb_vec2_angle(cb_vec2_sub(w, from)));

@@ -25,6 +25,7 @@ static inline struct cb_plan_view fixture_view(int number, struct cb_pose2d me, 
     v.ball = ball;
     v.ball_known = v.ball_own = 1;
     v.ball_rel = cb_pose2d_inverse_transform(me, ball);
+    v.ball_last_age_s = -1.0f;
     v.goal_opp = cb_vec2_make(3.0f, 0.0f);
     v.goal_own = cb_vec2_make(-3.0f, 0.0f);
     return v;

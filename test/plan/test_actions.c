@@ -196,6 +196,50 @@ static void test_block_stands_on_the_own_goal_ball_segment(void **state)
     assert_int_equal(out.type, CB_MOTION_STAND);
 }
 
+/* Ball (-2, 0), 1 m from the own goal (-3, 0): 0.65 of the way would be
+ * 0.35 m from the ball, inside the camera's blind ring; the spot is
+ * block_min_dist (0.8 m) from the ball instead, (-2.8, 0). */
+static void test_block_keeps_block_min_dist_from_the_ball(void **state)
+{
+    (void)state;
+    struct cb_plan_params p = fixture_params();
+    struct cb_plan pl = fresh_plan(&p);
+    struct cb_plan_view v = fixture_view(3, cb_pose2d_make(-2.8f, 0.0f, 0.0f), cb_vec2_make(-2.0f, 0));
+    struct cb_motion_request out;
+    cb_actions_act(CB_ACTION_BLOCK, &p, &v, &pl, &out);
+    assert_int_equal(out.type, CB_MOTION_STAND); /* already there, facing the ball */
+    v.me = cb_pose2d_make(-2.35f, 0.0f, 0.0f);   /* at 0.65 of the way: too close */
+    cb_actions_act(CB_ACTION_BLOCK, &p, &v, &pl, &out);
+    assert_int_equal(out.type, CB_MOTION_WALK);
+    assert_true(out.walk.vx < 0.0f || fabsf(out.walk.vturn) > 0.0f);
+}
+
+/* Nobody sees the ball: for watch_s the defender still blocks where it was
+ * last known, looking at that spot (it sees the ball there from outside
+ * the blind ring of the teammate at it); later it does not apply. */
+static void test_block_watches_the_spot_a_lost_ball_was_last_known_at(void **state)
+{
+    (void)state;
+    struct cb_plan_params p = fixture_params();
+    struct cb_plan pl = fresh_plan(&p);
+    struct cb_plan_view v = fixture_view(3, cb_pose2d_make(-1.05f, 0.65f, atan2f(0.35f, 1.05f)), cb_vec2_make(0, 1));
+    v.ball_known = v.ball_own = 0;
+    v.ball_last = cb_vec2_make(0.0f, 1.0f);
+    v.ball_last_age_s = 4.0f;
+    assert_true(cb_actions_applies(CB_ACTION_BLOCK, &p, &v));
+    struct cb_motion_request out;
+    cb_actions_act(CB_ACTION_BLOCK, &p, &v, &pl, &out);
+    assert_int_equal(out.type, CB_MOTION_STAND); /* on the spot of test_block_stands_on_... */
+    assert_int_equal(out.head.mode, CB_HEAD_LOOK_AT);
+    struct cb_vec2 rel = cb_pose2d_inverse_transform(v.me, v.ball_last);
+    assert_near(out.head.target.x, rel.x, 1e-5);
+    assert_near(out.head.target.y, rel.y, 1e-5);
+    v.ball_last_age_s = p.watch_s + 0.1f;
+    assert_false(cb_actions_applies(CB_ACTION_BLOCK, &p, &v));
+    v.ball_last_age_s = -1.0f; /* never known */
+    assert_false(cb_actions_applies(CB_ACTION_BLOCK, &p, &v));
+}
+
 static void test_return_to_own_half_applies_beyond_the_margin(void **state)
 {
     (void)state;
@@ -280,6 +324,28 @@ static void test_search_backs_out_of_the_blind_ring_facing_the_own_half(void **s
     assert_int_equal(out.head.mode, CB_HEAD_LOOK_AT);
 }
 
+/* With a robot just ahead, walking out of the blind ring forward would
+ * run into it: the robot backs out instead. */
+static void test_search_backs_out_of_the_blind_ring_with_a_robot_ahead(void **state)
+{
+    (void)state;
+    struct cb_plan_params p = fixture_params();
+    struct cb_plan pl = fresh_plan(&p);
+    struct cb_plan_view v = fixture_view(2, cb_pose2d_make(0, 0, 0), cb_vec2_make(0, 0));
+    v.ball_known = v.ball_own = 0;
+    v.now = 2000000;
+    pl.last_ball_rel = cb_vec2_make(0.3f, 0.0f);
+    pl.last_ball_at = 1000000;
+    v.avoid[0] = cb_vec2_make(0.5f, 0.1f);
+    v.n_avoid = 1;
+    struct cb_motion_request out;
+    cb_actions_act(CB_ACTION_SEARCH_BALL, &p, &v, &pl, &out);
+    assert_true(out.walk.vx < 0.0f);
+    v.avoid[0] = cb_vec2_make(0.5f, 0.9f); /* off to the side: forward again */
+    cb_actions_act(CB_ACTION_SEARCH_BALL, &p, &v, &pl, &out);
+    assert_near(out.walk.vx, 1.0, 1e-6);
+}
+
 static void test_chain_takes_the_first_action_that_applies(void **state)
 {
     (void)state;
@@ -339,11 +405,14 @@ int main(void)
         cmocka_unit_test(test_a_push_walks_on_straight_once_the_ball_is_under_the_camera),
         cmocka_unit_test(test_go_to_ball_walks_round_a_ball_between_it_and_the_approach),
         cmocka_unit_test(test_block_stands_on_the_own_goal_ball_segment),
+        cmocka_unit_test(test_block_keeps_block_min_dist_from_the_ball),
+        cmocka_unit_test(test_block_watches_the_spot_a_lost_ball_was_last_known_at),
         cmocka_unit_test(test_return_to_own_half_applies_beyond_the_margin),
         cmocka_unit_test(test_return_to_own_half_does_not_apply_without_a_ball_behind),
         cmocka_unit_test(test_search_turns_and_scans_when_nothing_else_applies),
         cmocka_unit_test(test_search_walks_out_of_the_blind_ring_facing_the_opponent_half),
         cmocka_unit_test(test_search_backs_out_of_the_blind_ring_facing_the_own_half),
+        cmocka_unit_test(test_search_backs_out_of_the_blind_ring_with_a_robot_ahead),
         cmocka_unit_test(test_chain_takes_the_first_action_that_applies),
         cmocka_unit_test(test_chain_where_none_applies_stands),
         cmocka_unit_test(test_ready_position_walks_to_the_kickoff_spot),

@@ -173,6 +173,55 @@ static void test_an_attacker_that_lost_the_ball_holds_its_bid(void **state)
     assert_true(c.pl.cost_es >= 1e4f);
 }
 
+/* The planner remembers where the ball was last known (field frame) and
+ * when, for the defender's watch: robot at (-1, 0) facing +x sees it 1 m
+ * ahead, at (0, 0); once nobody sees it, the place and time stay. */
+static void test_the_last_known_ball_is_remembered_in_the_field_frame(void **state)
+{
+    (void)state;
+    struct cycle c;
+    cycle_init(&c, CB_GAME_PLAYING);
+    assert_int_equal(c.pl.last_ball_field_at, 0);
+    see_ball(&c, 1.0f, 0.0f, 1000000);
+    run(&c, 2, 1000000);
+    assert_near(c.pl.last_ball_field.x, 0.0, 1e-5);
+    assert_near(c.pl.last_ball_field.y, 0.0, 1e-5);
+    assert_int_equal(c.pl.last_ball_field_at, 1000000);
+    c.world.ball.known = 0;
+    run(&c, 2, 5000000);
+    assert_near(c.pl.last_ball_field.x, 0.0, 1e-5);
+    assert_int_equal(c.pl.last_ball_field_at, 1000000);
+}
+
+/* A robot vision saw 1 m ahead of the robot at (-1, 0) is an obstacle at
+ * (0, 0) in the field frame for robot_memory_s; seen again nearby it moves
+ * and does not double; then it is forgotten. */
+static void test_seen_robots_are_remembered_for_robot_memory_s(void **state)
+{
+    (void)state;
+    struct cycle c;
+    cycle_init(&c, CB_GAME_PLAYING);
+    struct cb_percepts pc;
+    memset(&pc, 0, sizeof pc);
+    pc.n_robots = 1;
+    pc.robots[0].pos = cb_vec2_make(1.0f, 0.0f);
+    pc.robots[0].dist = 1.0f;
+    cb_plan_step(&c.pl, &c.p, 2, 1000000, &c.game, &pc, &c.world, &c.pose, &c.status, &c.team, &c.out);
+    assert_int_equal(c.pl.n_seen_robots, 1);
+    assert_near(c.pl.seen_robots[0].x, 0.0, 1e-5);
+    assert_near(c.pl.seen_robots[0].y, 0.0, 1e-5);
+    pc.robots[0].pos = cb_vec2_make(1.2f, 0.1f);
+    cb_plan_step(&c.pl, &c.p, 2, 1500000, &c.game, &pc, &c.world, &c.pose, &c.status, &c.team, &c.out);
+    assert_int_equal(c.pl.n_seen_robots, 1);
+    assert_near(c.pl.seen_robots[0].x, 0.2, 1e-5);
+    pc.robots[0].pos = cb_vec2_make(2.5f, 0.0f); /* beyond robot_range (2 m): not kept */
+    pc.robots[0].dist = 2.5f;
+    cb_plan_step(&c.pl, &c.p, 2, 1600000, &c.game, &pc, &c.world, &c.pose, &c.status, &c.team, &c.out);
+    assert_int_equal(c.pl.n_seen_robots, 1);
+    cb_plan_step(&c.pl, &c.p, 2, 1500000 + 1600000, &c.game, NULL, &c.world, &c.pose, &c.status, &c.team, &c.out);
+    assert_int_equal(c.pl.n_seen_robots, 0);
+}
+
 static void test_without_the_hold_a_lost_ball_means_no_bid(void **state)
 {
     (void)state;
@@ -260,6 +309,8 @@ int main(void)
         cmocka_unit_test(test_player_one_chases_in_the_chaser_team),
         cmocka_unit_test(test_role_switches_are_counted),
         cmocka_unit_test(test_an_attacker_that_lost_the_ball_holds_its_bid),
+        cmocka_unit_test(test_the_last_known_ball_is_remembered_in_the_field_frame),
+        cmocka_unit_test(test_seen_robots_are_remembered_for_robot_memory_s),
         cmocka_unit_test(test_without_the_hold_a_lost_ball_means_no_bid),
         cmocka_unit_test(test_a_silent_attackers_role_is_taken_over_after_the_timeout),
     };

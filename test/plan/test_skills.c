@@ -61,8 +61,8 @@ static void test_walk_to_turns_towards_the_detour(void **state)
     (void)state;
     struct cb_plan_params p = fixture_params();
     struct cb_plan_view v = fixture_view(2, cb_pose2d_make(0, 0, 0), cb_vec2_make(0, 0));
-    v.obstacles[0] = cb_vec2_make(1.0f, -0.05f); /* slightly right: go left */
-    v.n_obstacles = 1;
+    v.avoid[0] = cb_vec2_make(1.0f, -0.05f); /* slightly right: go left */
+    v.n_avoid = 1;
     struct cb_walk_request r;
     assert_int_equal(cb_skills_walk_to(&p, &v, cb_pose2d_make(2, 0, 0), &r), 0);
     assert_true(r.vturn > 0.0f);
