@@ -279,6 +279,18 @@ static void test_search_turns_and_scans_when_nothing_else_applies(void **state)
     assert_int_equal(out.head.mode, CB_HEAD_SCAN_BALL);
 }
 
+/* Robot 2 at the centre spot facing theta, the ball last seen 0.3 m ahead
+ * 1 s ago (in the blind ring round its feet) and not known now. */
+static struct cb_plan_view lost_in_blind_ring(float theta, struct cb_plan *pl)
+{
+    struct cb_plan_view v = fixture_view(2, cb_pose2d_make(0, 0, theta), cb_vec2_make(0, 0));
+    v.ball_known = v.ball_own = 0;
+    v.now = 2000000;
+    pl->last_ball_rel = cb_vec2_make(0.3f, 0.0f);
+    pl->last_ball_at = 1000000;
+    return v;
+}
+
 /* A ball lost within the blind ring round the feet: the robot walks out of
  * the ring, forward when it faces the opponent half, looking where the ball
  * was; long after, it turns and scans, and every search_period moves again. */
@@ -287,11 +299,7 @@ static void test_search_walks_out_of_the_blind_ring_facing_the_opponent_half(voi
     (void)state;
     struct cb_plan_params p = fixture_params();
     struct cb_plan pl = fresh_plan(&p);
-    struct cb_plan_view v = fixture_view(2, cb_pose2d_make(0, 0, 0), cb_vec2_make(0, 0));
-    v.ball_known = v.ball_own = 0;
-    v.now = 2000000;
-    pl.last_ball_rel = cb_vec2_make(0.3f, 0.0f); /* last seen 0.3 m ahead, 1 s ago */
-    pl.last_ball_at = 1000000;
+    struct cb_plan_view v = lost_in_blind_ring(0.0f, &pl);
     struct cb_motion_request out;
     cb_actions_act(CB_ACTION_SEARCH_BALL, &p, &v, &pl, &out);
     assert_near(out.walk.vx, 1.0, 1e-6);
@@ -313,11 +321,7 @@ static void test_search_backs_out_of_the_blind_ring_facing_the_own_half(void **s
     (void)state;
     struct cb_plan_params p = fixture_params();
     struct cb_plan pl = fresh_plan(&p);
-    struct cb_plan_view v = fixture_view(2, cb_pose2d_make(0, 0, 2.5f), cb_vec2_make(0, 0));
-    v.ball_known = v.ball_own = 0;
-    v.now = 2000000;
-    pl.last_ball_rel = cb_vec2_make(0.3f, 0.0f);
-    pl.last_ball_at = 1000000;
+    struct cb_plan_view v = lost_in_blind_ring(2.5f, &pl);
     struct cb_motion_request out;
     cb_actions_act(CB_ACTION_SEARCH_BALL, &p, &v, &pl, &out);
     assert_true(out.walk.vx < 0.0f);
@@ -331,11 +335,7 @@ static void test_search_backs_out_of_the_blind_ring_with_a_robot_ahead(void **st
     (void)state;
     struct cb_plan_params p = fixture_params();
     struct cb_plan pl = fresh_plan(&p);
-    struct cb_plan_view v = fixture_view(2, cb_pose2d_make(0, 0, 0), cb_vec2_make(0, 0));
-    v.ball_known = v.ball_own = 0;
-    v.now = 2000000;
-    pl.last_ball_rel = cb_vec2_make(0.3f, 0.0f);
-    pl.last_ball_at = 1000000;
+    struct cb_plan_view v = lost_in_blind_ring(0.0f, &pl);
     v.avoid[0] = cb_vec2_make(0.5f, 0.1f);
     v.n_avoid = 1;
     struct cb_motion_request out;
