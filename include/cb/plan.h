@@ -130,10 +130,10 @@ struct cb_plan {
     struct cb_vec2 last_ball_rel; /* m, robot frame, at the last own sighting */
     cb_time_us last_ball_at;      /* when; 0 never */
     struct cb_vec2 last_ball_field; /* m, field frame, where the ball was last known (own or a teammate's) */
+    cb_time_us last_ball_field_at;  /* when; 0 never */
     struct cb_vec2 seen_robots[CB_MAX_OBSTACLES]; /* m, field frame: robots seen (vision's robot percepts) */
     cb_time_us seen_robots_at[CB_MAX_OBSTACLES];  /* when each was last seen */
     int n_seen_robots;
-    cb_time_us last_ball_field_at;  /* when; 0 never */
     cb_time_us kick_since; /* when the kick now running was asked for, 0 none */
     cb_time_us charge_until; /* the push under way ends then; 0 none */
     cb_time_us ball_void_before; /* own ball sightings older than this are not used (the ball went under the camera in a push) */

@@ -1,13 +1,16 @@
 /* The robot perceptor: other robots from their team markers. An SPL robot
  * wears its team's colour (2008: sky blue or pink-red) round the waist; the
  * band's lower edge stands marker_height above the carpet. On each scanline
- * the lowest run of a marker class is taken for that edge (the shoulder
- * markers above it look far away on that plane and are dropped by
- * max_dist), projected onto the plane z = marker_height, and the points of
- * one class that lie within cluster_dist of each other make one robot at
- * their mean, moved marker_radius on along the ray (the edge seen is the
- * band's front). A robot needs min_lines scanlines. Runs on a ball percept are
- * the ball's (its shaded rim can take the red marker's class).
+ * the lowest run of a marker class is taken for that edge and projected
+ * onto the plane z = marker_height; points beyond max_dist are dropped.
+ * Nearest first, a point joins the robot whose direction it shares (within
+ * cluster_dist across at that robot's distance); only the points within
+ * cluster_dist behind its nearest place the robot, at their mean moved
+ * marker_radius on along the ray (the edge seen is the band's front). A
+ * line that saw only a shoulder marker, or a band cut by something in
+ * front, lands farther in the same direction and only counts as a line.
+ * A robot needs min_lines scanlines. Runs on a ball percept are the ball's
+ * (its shaded rim can take the red marker's class).
  *
  * Requires: cb_scan (the frame's runs), cb_camera, the frame's cb_ball_percept. Provides: cb_robot_percept
  * in cb_percepts (robots, n_robots). Used as obstacles by the planner's

@@ -31,10 +31,20 @@ struct cluster {
     int lines;          /* all its points */
 };
 
+/* Whether image point (u, v) lies on one of the ball percepts (within 1.2
+ * radii: the ball's shaded rim can take a red marker's class). */
+static int on_ball(const struct cb_ball_percept *balls, int n_balls, float u, float v)
+{
+    for (int i = 0; i < n_balls; i++) {
+        float du = u - (float)balls[i].u, dv = v - (float)balls[i].v, r = 1.2f * (float)balls[i].radius + 1.0f;
+        if (du * du + dv * dv <= r * r)
+            return 1;
+    }
+    return 0;
+}
+
 /* The lowest run of class cls on every scanline (-1: none), runs on a ball
  * percept left out. */
-static int on_ball(const struct cb_ball_percept *balls, int n_balls, float u, float v);
-
 static void lowest_runs(const struct cb_scan *scan, int cls, int16_t *lowest, const struct cb_ball_percept *balls,
                         int n_balls)
 {
@@ -105,18 +115,6 @@ static int insert_nearest(struct cb_robot_percept *out, int n, int max, const st
         out[i] = out[i - 1];
     out[at] = *r;
     return n < max ? n + 1 : n;
-}
-
-/* Whether image point (u, v) lies on one of the ball percepts (within 1.2
- * radii: the ball's shaded rim can take a red marker's class). */
-static int on_ball(const struct cb_ball_percept *balls, int n_balls, float u, float v)
-{
-    for (int i = 0; i < n_balls; i++) {
-        float du = u - (float)balls[i].u, dv = v - (float)balls[i].v, r = 1.2f * (float)balls[i].radius + 1.0f;
-        if (du * du + dv * dv <= r * r)
-            return 1;
-    }
-    return 0;
 }
 
 static int detect_class(const struct cb_robot_params *p, const struct cb_scan *scan, const struct cb_camera *cam,
