@@ -391,7 +391,10 @@ static void locate(const struct cb_ball_params *p, const struct cb_distance_mode
     /* The foot (the ball's lowest point) in the image: the projection is
      * measured; a ball cut by the image's bottom edge has only the radius. */
     int foot = c->cy + c->r < (float)cam->height - 1.0f;
-    *agreement = 1.0f;
+    /* The ball lies on the carpet, below the camera: a candidate at or above
+     * the horizon (orange-ish pixels on a goal or a robot far off) is none.
+     * Its radius alone would put it metres beyond the field. */
+    *agreement = 0.0f;
     if (d.z < -1e-4f && h > 0.0f) {
         float sin_e = -d.z, cos_e = sqrtf(1.0f - sin_e * sin_e);
         float dp = h / sin_e;
