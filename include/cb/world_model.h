@@ -4,14 +4,19 @@
  * Stationary objects (the four goal posts, the centre circle, L and T
  * corners) have state m = (d, theta) with identity evolution and observation
  * models. The ball has m = (d, theta, d', theta') with the report's
- * constant-velocity evolution; the report's unit time step is one frame, here
- * it is the frame interval dt in seconds, so the velocities are per second.
+ * constant-velocity evolution, less the carpet's rolling friction
+ * (ball_decel); the report's unit time step is one frame, here it is the
+ * frame interval dt in seconds, so the velocities are per second.
  * Odometry (dx, dy, dtheta) moves every known estimate geometrically and grows
  * its uncertainty in proportion to the motion. An object unseen for
  * stationary_reset_frames (270) or dynamic_reset_frames (90) is reset and
  * reported unknown. A percept too far from its estimate (reset_gate, in
  * squared standard deviations) restarts the estimate from the percept instead
  * of blending into it, so a kidnapped robot's memory does not hold it back.
+ * The ball starts or restarts only when a second such percept within
+ * ball_confirm_frames agrees with the first: a lone false ball (a fragment
+ * of the ball at the image's edge fitted as a small circle, metres off)
+ * neither starts nor moves the estimate.
  * Corners carry no identity: a corner percept updates the
  * nearest tracked corner of its type within assoc_gate, or starts a new track. */
 #ifndef CB_WORLD_MODEL_H
@@ -40,13 +45,26 @@ struct cb_world_model_params {
     float ball_q_pos;            /* process variance of d and theta per s */
     float ball_q_vel;            /* process variance of d' and theta' per s (m^2/s^3, rad^2/s^3) */
     float ball_init_vel_var;     /* initial variance of d' (m^2/s^2) and theta' (rad^2/s^2) */
+    float ball_decel;            /* m/s^2, the carpet's rolling friction taken off the ball's speed
+                                    (0: the report's constant velocity) */
     float assoc_gate;            /* m, corner association distance */
     float reset_gate;            /* squared Mahalanobis distance of an innovation beyond which the
                                     estimate restarts from the percept (a moved or kidnapped robot) */
     float frame_dt;              /* s, frame interval assumed when stamps do not advance */
+    int ball_confirm_frames;     /* frames within which a second percept must agree with one that would
+                                    start the ball (unknown, or outside reset_gate) (0: the first does) */
+};
+
+/* A ball percept outside the estimate's gate, waiting for a second. */
+struct cb_ball_candidate {
+    int known;
+    float dist;    /* m */
+    float bearing; /* rad */
+    int frames;    /* frames since it was seen */
 };
 
 struct cb_world_model {
+    struct cb_ball_candidate candidate;
     struct cb_odometry last_odometry;
     int have_odometry;
     cb_time_us last_stamp;

@@ -22,9 +22,11 @@ static const struct cb_param_desc world_model_params[] = {
     CB_PARAM_F(struct cb_world_model_params, "process", "ball_pos", ball_q_pos, 0.0, 10.0),
     CB_PARAM_F(struct cb_world_model_params, "process", "ball_vel", ball_q_vel, 0.0, 100.0),
     CB_PARAM_F(struct cb_world_model_params, "process", "ball_init_vel", ball_init_vel_var, 0.0001, 100.0),
+    CB_PARAM_F(struct cb_world_model_params, "process", "ball_decel", ball_decel, 0.0, 10.0),
     CB_PARAM_F(struct cb_world_model_params, "tracking", "corner_gate", assoc_gate, 0.01, 5.0),
     CB_PARAM_F(struct cb_world_model_params, "tracking", "reset_gate", reset_gate, 1.0, 10000.0),
     CB_PARAM_F(struct cb_world_model_params, "tracking", "frame_dt", frame_dt, 0.001, 1.0),
+    CB_PARAM_I(struct cb_world_model_params, "tracking", "ball_confirm_frames", ball_confirm_frames, 0, 100),
 };
 
 const struct cb_param_table cb_world_model_param_table = {
@@ -46,9 +48,11 @@ void cb_world_model_default_params(struct cb_world_model_params *p)
     p->ball_q_pos = 0.01f;
     p->ball_q_vel = 0.5f;
     p->ball_init_vel_var = 1.0f;
+    p->ball_decel = 0.25f;
     p->assoc_gate = 0.5f;
     p->reset_gate = 25.0f;
     p->frame_dt = 0.0667f;
+    p->ball_confirm_frames = 3;
 }
 
 void cb_world_model_init(struct cb_world_model *m, const struct cb_world_model_params *p, struct cb_world *out)
@@ -151,6 +155,14 @@ static void predict_ball(const struct cb_world_model_params *p, struct cb_ball_e
     float FP[16], P[16];
     b->dist += dt * b->ddist;
     b->bearing = cb_angle_normalize(b->bearing + dt * b->dbearing);
+    /* The carpet slows a rolling ball; without it a velocity the filter
+     * took from noise carries an unseen ball metres off the field. */
+    float speed = hypotf(b->ddist, b->dist * b->dbearing);
+    if (speed > 0.0f) {
+        float keep = fmaxf(speed - p->ball_decel * dt, 0.0f) / speed;
+        b->ddist *= keep;
+        b->dbearing *= keep;
+    }
     if (b->dist < 0.0f) {
         /* Through the robot's origin: the ball is now behind it. */
         b->dist = -b->dist;
@@ -166,16 +178,45 @@ static void predict_ball(const struct cb_world_model_params *p, struct cb_ball_e
     memcpy(b->cov, P, sizeof P);
 }
 
-static void update_ball(const struct cb_world_model_params *p, struct cb_ball_estimate *b, float dist, float bearing,
-                        cb_time_us stamp)
+/* A ball percept that would start a new estimate: whether the waiting candidate
+ * agrees with it (both are percepts, so twice the observation variance).
+ * If not, it becomes the candidate. */
+static int start_confirmed(const struct cb_world_model_params *p, struct cb_ball_candidate *c, float dist,
+                             float bearing)
+{
+    if (p->ball_confirm_frames <= 0)
+        return 1;
+    if (c->known) {
+        struct obs_noise n = noise_for(p, c->dist);
+        float dd = dist - c->dist, db = cb_angle_diff(bearing, c->bearing);
+        if (dd * dd / (2.0f * n.var_dist) + db * db / (2.0f * n.var_bearing) <= p->reset_gate)
+            return 1;
+    }
+    c->known = 1;
+    c->dist = dist;
+    c->bearing = bearing;
+    c->frames = 0;
+    return 0;
+}
+
+static void update_ball(const struct cb_world_model_params *p, struct cb_ball_candidate *c, struct cb_ball_estimate *b,
+                        float dist, float bearing, cb_time_us stamp)
 {
     struct obs_noise n = noise_for(p, dist);
+    int was_known = b->known;
     if (b->known) {
         float dd = dist - b->dist, db = cb_angle_diff(bearing, b->bearing);
         float m2 = dd * dd / (b->cov[0] + n.var_dist) + db * db / (b->cov[5] + n.var_bearing);
         if (m2 > p->reset_gate)
             b->known = 0;
     }
+    /* A new estimate (none yet, or a percept outside the gate) waits for a
+     * second percept that agrees: the one it has keeps predicting. */
+    if (!b->known && !start_confirmed(p, c, dist, bearing)) {
+        b->known = was_known;
+        return;
+    }
+    c->known = 0;
     if (!b->known) {
         memset(b, 0, sizeof *b);
         b->known = 1;
@@ -263,7 +304,8 @@ static void age(const struct cb_world_model_params *p, struct cb_world *w)
     }
 }
 
-static void correct(const struct cb_world_model_params *p, const struct cb_percepts *in, struct cb_world *w)
+static void correct(const struct cb_world_model_params *p, const struct cb_percepts *in, struct cb_ball_candidate *c,
+                    struct cb_world *w)
 {
     for (int i = 0; i < in->n_posts && i < CB_MAX_POSTS; i++) {
         const struct cb_post_percept *s = &in->posts[i];
@@ -288,7 +330,7 @@ static void correct(const struct cb_world_model_params *p, const struct cb_perce
         for (int i = 1; i < in->n_balls && i < CB_MAX_BALLS; i++)
             if (in->balls[i].confidence > best->confidence)
                 best = &in->balls[i];
-        update_ball(p, &w->ball, best->dist, best->bearing, in->stamp);
+        update_ball(p, c, &w->ball, best->dist, best->bearing, in->stamp);
     }
 }
 
@@ -300,6 +342,8 @@ void cb_world_model_step(struct cb_world_model *m, const struct cb_world_model_p
         struct cb_pose2d step = cb_pose2d_between(m->last_odometry.pose, odo->pose);
         step.theta *= p->odo_rot_gain;
         move_objects(p, step, out);
+        if (m->candidate.known)
+            move_polar(&m->candidate.dist, &m->candidate.bearing, step);
     }
     m->last_odometry = *odo;
     m->have_odometry = 1;
@@ -315,7 +359,9 @@ void cb_world_model_step(struct cb_world_model *m, const struct cb_world_model_p
         }
     if (out->ball.known)
         predict_ball(p, &out->ball, dt);
-    correct(p, in, out);
+    correct(p, in, &m->candidate, out);
     age(p, out);
+    if (m->candidate.known && ++m->candidate.frames > p->ball_confirm_frames)
+        m->candidate.known = 0;
     out->stamp = in->stamp;
 }

@@ -173,11 +173,20 @@ static void test_bearing_innovation_wraps_around_pi(void **state)
     assert_true(fabsf(post(CB_POST_BLUE_LEFT)->bearing) > 3.1f);
 }
 
+/* Two agreeing percepts start the ball (ball_confirm_frames). */
+static void start_ball(float dist, float bearing, cb_time_us t)
+{
+    see_ball(dist, bearing);
+    step(t);
+    see_ball(dist, bearing);
+    step(t);
+}
+
 static void test_ball_prediction_step_by_hand(void **state)
 {
     (void)state;
-    see_ball(1.0f, 0.0f);
-    step(0);
+    params.ball_decel = 0.0f; /* the report's constant velocity */
+    start_ball(1.0f, 0.0f, 0);
     world.ball.ddist = 0.3f;
     step(100000); /* dt = 0.1 s, nothing seen */
     assert_near(world.ball.dist, 1.03, 1e-6);
@@ -192,6 +201,7 @@ static void test_ball_prediction_step_by_hand(void **state)
 static void test_ball_velocity_converges_on_constant_approach(void **state)
 {
     (void)state;
+    params.ball_decel = 0.0f; /* the report's constant velocity */
     cb_time_us t = 0;
     for (int f = 0; f < 45; f++) {
         see_ball(3.0f - 0.5f * (float)cb_time_to_s(t), 0.1f);
@@ -209,11 +219,84 @@ static void test_ball_velocity_converges_on_constant_approach(void **state)
     assert_near(world.ball.dist, before - 0.5 * 7 * 0.066667, 0.03);
 }
 
+/* Friction: 0.25 m/s^2 off a ball rolling away at 0.5 m/s stops it in 2 s,
+ * after v^2 / 2a = 0.5 m; unseen for 5 s it stays there. */
+static void test_ball_decelerates_to_a_stop(void **state)
+{
+    (void)state;
+    start_ball(1.0f, 0.0f, 0);
+    world.ball.ddist = 0.5f;
+    for (int f = 1; f <= 75; f++)
+        step(f * 66667);
+    assert_near(world.ball.ddist, 0.0, 1e-6);
+    assert_near(world.ball.dist, 1.5, 0.02);
+}
+
+static void test_lone_ball_percept_does_not_start_the_ball(void **state)
+{
+    (void)state;
+    see_ball(6.0f, 0.3f);
+    step(0);
+    assert_int_equal(world.ball.known, 0);
+    for (int f = 1; f <= 4; f++)
+        step(f * 66667);
+    /* Seen again after the candidate expired: still only a candidate. */
+    see_ball(6.0f, 0.3f);
+    step(5 * 66667);
+    assert_int_equal(world.ball.known, 0);
+}
+
+static void test_second_agreeing_percept_starts_the_ball(void **state)
+{
+    (void)state;
+    see_ball(2.0f, 0.3f);
+    step(0);
+    step(66667); /* a frame without the ball between */
+    see_ball(2.05f, 0.31f);
+    step(2 * 66667);
+    assert_int_equal(world.ball.known, 1);
+    assert_near(world.ball.dist, 2.05, 1e-6);
+    assert_near(world.ball.bearing, 0.31, 1e-6);
+}
+
+static void test_lone_outlier_does_not_move_the_ball(void **state)
+{
+    (void)state;
+    start_ball(1.0f, 0.0f, 0);
+    see_ball(6.0f, 0.5f);
+    step(66667);
+    assert_int_equal(world.ball.known, 1);
+    assert_near(world.ball.dist, 1.0, 0.01);
+    see_ball(1.0f, 0.0f);
+    step(2 * 66667);
+    assert_near(world.ball.dist, 1.0, 0.01);
+}
+
+static void test_confirmed_outlier_restarts_the_ball(void **state)
+{
+    (void)state;
+    start_ball(1.0f, 0.0f, 0);
+    see_ball(3.0f, 0.5f);
+    step(66667);
+    see_ball(3.0f, 0.5f);
+    step(2 * 66667);
+    assert_near(world.ball.dist, 3.0, 1e-6);
+    assert_near(world.ball.bearing, 0.5, 1e-6);
+}
+
+static void test_confirm_frames_zero_starts_on_the_first_percept(void **state)
+{
+    (void)state;
+    params.ball_confirm_frames = 0;
+    see_ball(6.0f, 0.3f);
+    step(0);
+    assert_int_equal(world.ball.known, 1);
+}
+
 static void test_ball_unseen_for_90_frames_is_reset(void **state)
 {
     (void)state;
-    see_ball(1.0f, 0.0f);
-    step(0);
+    start_ball(1.0f, 0.0f, 0);
     for (int f = 1; f < 90; f++) {
         step(f * 66667);
         assert_int_equal(world.ball.known, 1);
@@ -291,6 +374,12 @@ int main(void)
         cmocka_unit_test_setup(test_bearing_innovation_wraps_around_pi, setup),
         cmocka_unit_test_setup(test_ball_prediction_step_by_hand, setup),
         cmocka_unit_test_setup(test_ball_velocity_converges_on_constant_approach, setup),
+        cmocka_unit_test_setup(test_ball_decelerates_to_a_stop, setup),
+        cmocka_unit_test_setup(test_lone_ball_percept_does_not_start_the_ball, setup),
+        cmocka_unit_test_setup(test_second_agreeing_percept_starts_the_ball, setup),
+        cmocka_unit_test_setup(test_lone_outlier_does_not_move_the_ball, setup),
+        cmocka_unit_test_setup(test_confirmed_outlier_restarts_the_ball, setup),
+        cmocka_unit_test_setup(test_confirm_frames_zero_starts_on_the_first_percept, setup),
         cmocka_unit_test_setup(test_ball_unseen_for_90_frames_is_reset, setup),
         cmocka_unit_test_setup(test_stationary_object_unseen_for_270_frames_is_reset, setup),
         cmocka_unit_test_setup(test_corners_associate_by_distance_and_type, setup),
