@@ -91,6 +91,7 @@ struct cb_plan_params {
     int goal_seen_frames;  /* camera frames: both opponent posts seen within this put the goal where they are; 0 never */
     float team_ball_timeout; /* s: a teammate's ball older than this is not used */
     float team_ball_near;  /* m: a teammate's ball closer to me than this is searched for, not used; 0: always used */
+    float ball_field_margin; /* m: a ball (own or a teammate's) farther beyond the field's lines is not used */
     float support_dist;    /* m: the supporter's distance behind and beside the ball */
     float block_frac;      /* 0..1: the defender's point on the own-goal -> ball segment */
     float block_min_dist;  /* m: ... but at least this far from the ball (outside the camera's blind ring) */

@@ -53,6 +53,7 @@ static const struct cb_param_desc plan_params[] = {
     CB_PARAM_I(struct cb_plan_params, "actions", "goal_seen_frames", goal_seen_frames, 0, 1000),
     CB_PARAM_F(struct cb_plan_params, "actions", "team_ball_timeout", team_ball_timeout, 0.0, 60.0),
     CB_PARAM_F(struct cb_plan_params, "actions", "team_ball_near", team_ball_near, 0.0, 10.0),
+    CB_PARAM_F(struct cb_plan_params, "actions", "ball_field_margin", ball_field_margin, 0.0, 100.0),
     CB_PARAM_F(struct cb_plan_params, "actions", "support_dist", support_dist, 0.1, 5.0),
     CB_PARAM_F(struct cb_plan_params, "actions", "block_frac", block_frac, 0.0, 1.0),
     CB_PARAM_F(struct cb_plan_params, "actions", "block_min_dist", block_min_dist, 0.0, 5.0),
@@ -113,6 +114,7 @@ void cb_plan_default_params(struct cb_plan_params *p)
     p->goal_seen_frames = 15;
     p->team_ball_timeout = 2.0f;
     p->team_ball_near = 0.0f;
+    p->ball_field_margin = 1.0f;
     p->support_dist = 1.0f;
     p->block_frac = 0.65f;
     p->block_min_dist = 0.8f;

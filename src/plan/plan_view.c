@@ -2,6 +2,7 @@
  * ball from its own world model or its teammates, the goals, the teammates. */
 #include "cb/plan_layers.h"
 
+#include <math.h>
 #include <string.h>
 
 static float age_s(cb_time_us now, cb_time_us then)
@@ -9,7 +10,17 @@ static float age_s(cb_time_us now, cb_time_us then)
     return (float)cb_time_to_s(now - then);
 }
 
-/* The freshest teammate ball younger than the timeout; returns 0 when none. */
+/* A ball at most margin beyond the field's lines: one farther off is an
+ * estimate run away (a velocity taken from distance noise, a false percept
+ * confirmed), since the referee puts a ball that leaves the field back. */
+static int ball_plausible(const struct cb_plan_params *p, struct cb_vec2 ball)
+{
+    const struct cb_field *f = &cb_field_2008;
+    return fabsf(ball.x) <= 0.5f * f->length + p->ball_field_margin &&
+           fabsf(ball.y) <= 0.5f * f->width + p->ball_field_margin;
+}
+
+/* The freshest plausible teammate ball younger than the timeout; returns 0 when none. */
 static int team_ball(const struct cb_plan_params *p, int number, const struct cb_team *team, struct cb_vec2 *ball)
 {
     float best = -1.0f;
@@ -17,7 +28,7 @@ static int team_ball(const struct cb_plan_params *p, int number, const struct cb
         const struct cb_teammate *m = &team->mates[i];
         if (!m->active || i + 1 == number || !m->last.ball_known || m->last.ball_age_s < 0.0f)
             continue;
-        if (m->last.ball_age_s > p->team_ball_timeout)
+        if (m->last.ball_age_s > p->team_ball_timeout || !ball_plausible(p, m->last.ball))
             continue;
         if (best < 0.0f || m->last.ball_age_s < best) {
             best = m->last.ball_age_s;
@@ -90,10 +101,12 @@ void cb_plan_view_build(const struct cb_plan_params *p, int number, cb_time_us n
         v->goal_seen = 1;
     }
     const struct cb_ball_estimate *b = &world->ball;
-    if (b->known && b->last_seen && age_s(now, b->last_seen) <= p->ball_timeout) {
+    struct cb_vec2 own_rel = cb_vec2_polar(b->dist, b->bearing);
+    if (b->known && b->last_seen && age_s(now, b->last_seen) <= p->ball_timeout &&
+        ball_plausible(p, cb_pose2d_transform(v->me, own_rel))) {
         v->ball_own = v->ball_known = 1;
         v->ball_age_s = age_s(now, b->last_seen);
-        v->ball_rel = cb_vec2_polar(b->dist, b->bearing);
+        v->ball_rel = own_rel;
         v->ball = cb_pose2d_transform(v->me, v->ball_rel);
     } else if (team_ball(p, number, team, &v->ball)) {
         v->ball_rel = cb_pose2d_inverse_transform(v->me, v->ball);

@@ -89,6 +89,30 @@ static void test_teammate_ball_close_by_is_used_by_default(void **state)
     assert_false(v.ball_known);
 }
 
+/* The field is 6 x 4 m; a ball more than ball_field_margin (1 m) beyond
+ * its lines is an estimate run away, own or a teammate's. */
+static void test_ball_far_beyond_the_field_is_not_used(void **state)
+{
+    (void)state;
+    struct cb_plan_params p = fixture_params();
+    struct inputs in;
+    inputs_init(&in);
+    in.world.ball.known = 1;
+    in.world.ball.dist = 3.5f; /* ahead of a robot at (-1, 0) facing +y: y = 3.5, 1.5 m beyond the line */
+    in.world.ball.last_seen = 900000;
+    mate(&in, 3, 0, 0, 1, 4.5f, 0.0f, 0.1f); /* x = 4.5: 1.5 m beyond the goal line */
+    mate(&in, 4, 0, 1, 1, 3.8f, 0.0f, 0.5f); /* 0.8 m beyond: a ball just out, used */
+    struct cb_plan_view v;
+    cb_plan_view_build(&p, 2, 1000000, &in.game, &in.world, &in.pose, &in.team, &v);
+    assert_true(v.ball_known);
+    assert_false(v.ball_own);
+    assert_near(v.ball.x, 3.8, 1e-6);
+    in.world.ball.dist = 2.5f; /* y = 2.5: 0.5 m beyond the side line, own */
+    cb_plan_view_build(&p, 2, 1000000, &in.game, &in.world, &in.pose, &in.team, &v);
+    assert_true(v.ball_own);
+    assert_near(v.ball.y, 2.5, 1e-5);
+}
+
 static void test_no_ball_anywhere(void **state)
 {
     (void)state;
@@ -170,6 +194,7 @@ int main(void)
         cmocka_unit_test(test_teammate_ball_when_the_own_one_is_old),
         cmocka_unit_test(test_teammate_ball_close_by_is_used_by_default),
         cmocka_unit_test(test_the_goal_is_where_both_its_posts_were_just_seen),
+        cmocka_unit_test(test_ball_far_beyond_the_field_is_not_used),
         cmocka_unit_test(test_no_ball_anywhere),
         cmocka_unit_test(test_fallen_teammates_are_obstacles_but_not_mates),
         cmocka_unit_test(test_goals_are_in_the_team_frame),
