@@ -31,6 +31,9 @@ struct match {
     double stuck_walk_s[CB_MAX_ROBOTS];
     int team[CB_MAX_ROBOTS], number[CB_MAX_ROBOTS];
     int was_fallen[CB_MAX_ROBOTS]; /* CB_MATCH_FALLS trace */
+    uint32_t ball_frame[CB_MAX_ROBOTS]; /* CB_MATCH_BALLS trace */
+    int trace_balls;
+    int trace_every;
     int trace_falls, trace_state;
 };
 
@@ -168,7 +171,10 @@ static int setup(struct match *m, const struct sim_match_args *a, char *err, siz
     sim_world_set_camera(&m->world, &m->camera);
     m->world.profile = 1;
     m->trace_falls = getenv("CB_MATCH_FALLS") != NULL;
-    m->trace_state = getenv("CB_MATCH_DEBUG") != NULL;
+    const char *debug = getenv("CB_MATCH_DEBUG");
+    m->trace_state = debug != NULL;
+    m->trace_every = debug && debug[0] == '2' ? 10 : 100; /* cycles: 1 s, or 0.1 s with CB_MATCH_DEBUG=2 */
+    m->trace_balls = getenv("CB_MATCH_BALLS") != NULL;
     return 0;
 }
 
@@ -285,49 +291,96 @@ static void watch(struct match *m, struct sim_match_result *res, int r)
     }
 }
 
-/* Debugging traces on stderr (environment CB_MATCH_FALLS: every fall with
- * what the robot was doing; CB_MATCH_DEBUG: every robot's action, role,
- * estimate and truth each second). */
-static void trace(struct match *m)
+/* CB_MATCH_FALLS: every fall, with what the robot was doing and how near
+ * the nearest other robot was. */
+static void trace_falls(struct match *m)
 {
     struct sim_world *w = &m->world;
-    if (m->trace_falls)
-        for (int r = 0; r < w->n_robots; r++) {
-            const struct cb_player *pl = &w->robots[r].player;
-            if (w->robots[r].fallen && !m->was_fallen[r]) {
-                double b[2], t[3];
-                sim_ball_pos(w, b);
-                sim_robot_torso_pose(w, r, t);
-                fprintf(stderr, "fall t=%.1f r%d action=%s req=%d v=%.2f,%.2f,%.2f ball_d=%.2f nearest_robot=",
-                        (double)w->now * 1e-6, r, cb_action_names[pl->plan.action], pl->exchange.request.type, pl->exchange.request.walk.vx,
-                        pl->exchange.request.walk.vy, pl->exchange.request.walk.vturn, hypot(b[0] - t[0], b[1] - t[1]));
-                double best = 99;
-                for (int k = 0; k < w->n_robots; k++) {
-                    double u[3];
-                    sim_robot_torso_pose(w, k, u);
-                    if (k != r && hypot(u[0] - t[0], u[1] - t[1]) < best)
-                        best = hypot(u[0] - t[0], u[1] - t[1]);
-                }
-                fprintf(stderr, "%.2f\n", best);
+    for (int r = 0; r < w->n_robots; r++) {
+        const struct cb_player *pl = &w->robots[r].player;
+        if (w->robots[r].fallen && !m->was_fallen[r]) {
+            double b[2], t[3];
+            sim_ball_pos(w, b);
+            sim_robot_torso_pose(w, r, t);
+            fprintf(stderr, "fall t=%.1f r%d action=%s req=%d v=%.2f,%.2f,%.2f ball_d=%.2f nearest_robot=",
+                    (double)w->now * 1e-6, r, cb_action_names[pl->plan.action], pl->exchange.request.type,
+                    pl->exchange.request.walk.vx, pl->exchange.request.walk.vy, pl->exchange.request.walk.vturn,
+                    hypot(b[0] - t[0], b[1] - t[1]));
+            double best = 99;
+            for (int k = 0; k < w->n_robots; k++) {
+                double u[3];
+                sim_robot_torso_pose(w, k, u);
+                if (k != r && hypot(u[0] - t[0], u[1] - t[1]) < best)
+                    best = hypot(u[0] - t[0], u[1] - t[1]);
             }
-            m->was_fallen[r] = w->robots[r].fallen;
+            fprintf(stderr, "%.2f\n", best);
         }
-    if (m->trace_state && w->cycles % 100 == 0) {
-        double b[2];
-        sim_ball_pos(w, b);
-        fprintf(stderr, "t=%.0f st=%d ball=%.2f,%.2f", (double)w->now * 1e-6, m->ref.state, b[0], b[1]);
-        for (int r = 0; r < w->n_robots; r++) {
-            const struct cb_player *pl = &w->robots[r].player;
-            double t[3];
-            truth_in_team_frame(m, r, t);
-            fprintf(stderr, " | r%d %s a=%d bk=%d est=%.2f,%.2f,%.1f tru=%.2f,%.2f,%.1f f=%d v=%.1f,%.1f,%.1f", r,
-                    cb_action_names[pl->plan.action], pl->robot.team.my_role, pl->robot.world.ball.known,
-                    pl->robot.pose.pose.x, pl->robot.pose.pose.y, pl->robot.pose.pose.theta, t[0], t[1],
-                    cb_angle_normalize((float)t[2]), w->robots[r].fallen, pl->exchange.request.walk.vx,
-                    pl->exchange.request.walk.vy, pl->exchange.request.walk.vturn);
-        }
-        fprintf(stderr, "\n");
+        m->was_fallen[r] = w->robots[r].fallen;
     }
+}
+
+/* CB_MATCH_BALLS: every ball percept (each new frame) more than 1 m from
+ * the true ball, put on the field with the true torso pose. */
+static void trace_ball_percepts(struct match *m)
+{
+    struct sim_world *w = &m->world;
+    for (int r = 0; r < w->n_robots; r++) {
+        const struct cb_percepts *pc = &w->robots[r].player.robot.percepts;
+        if (pc->frame == m->ball_frame[r])
+            continue;
+        m->ball_frame[r] = pc->frame;
+        double b[2], t[3];
+        sim_ball_pos(w, b);
+        sim_robot_torso_pose(w, r, t);
+        for (int i = 0; i < pc->n_balls; i++) {
+            const struct cb_ball_percept *bp = &pc->balls[i];
+            double a = t[2] + bp->bearing, x = t[0] + bp->dist * cos(a), y = t[1] + bp->dist * sin(a);
+            double err = hypot(x - b[0], y - b[1]);
+            if (err > 1.0)
+                fprintf(stderr,
+                        "falseball t=%.2f r%d dist=%.2f bearing=%.2f u=%d v=%d rad=%d conf=%.2f true_d=%.2f "
+                        "at=%.2f,%.2f err=%.2f\n",
+                        (double)w->now * 1e-6, r, bp->dist, bp->bearing, bp->u, bp->v, bp->radius, bp->confidence,
+                        hypot(b[0] - t[0], b[1] - t[1]), x, y, err);
+        }
+    }
+}
+
+/* CB_MATCH_DEBUG: every robot's action, role, ball (world model: d,
+ * bearing, d', frames unseen; planner: its last field position), pose
+ * estimate and truth, each second (=2: every 0.1 s). */
+static void trace_state(struct match *m)
+{
+    struct sim_world *w = &m->world;
+    double b[2];
+    sim_ball_pos(w, b);
+    fprintf(stderr, "t=%.0f st=%d ball=%.2f,%.2f", (double)w->now * 1e-6, m->ref.state, b[0], b[1]);
+    for (int r = 0; r < w->n_robots; r++) {
+        const struct cb_player *pl = &w->robots[r].player;
+        const struct cb_ball_estimate *wb = &pl->robot.world.ball;
+        double t[3];
+        truth_in_team_frame(m, r, t);
+        fprintf(stderr,
+                " | r%d %s a=%d bk=%d wb=%.2f,%.2f,%.2f,%d lb=%.2f,%.2f est=%.2f,%.2f,%.1f tru=%.2f,%.2f,%.1f f=%d "
+                "v=%.1f,%.1f,%.1f",
+                r, cb_action_names[pl->plan.action], pl->robot.team.my_role, wb->known, wb->dist, wb->bearing,
+                wb->ddist, wb->frames_unseen, pl->plan.last_ball_field.x, pl->plan.last_ball_field.y,
+                pl->robot.pose.pose.x, pl->robot.pose.pose.y, pl->robot.pose.pose.theta, t[0], t[1],
+                cb_angle_normalize((float)t[2]), w->robots[r].fallen, pl->exchange.request.walk.vx,
+                pl->exchange.request.walk.vy, pl->exchange.request.walk.vturn);
+    }
+    fprintf(stderr, "\n");
+}
+
+/* Debugging traces on stderr, chosen by the environment (see each). */
+static void trace(struct match *m)
+{
+    if (m->trace_falls)
+        trace_falls(m);
+    if (m->trace_balls)
+        trace_ball_percepts(m);
+    if (m->trace_state && m->world.cycles % m->trace_every == 0)
+        trace_state(m);
 }
 
 static int blown_up(const struct sim_world *w)
@@ -527,7 +580,7 @@ int sim_match_run(const struct sim_match_args *a, struct sim_match_result *res, 
             if (w->cycles % 3 == 0)
                 sim_world_publish_truth(w, &out);
         }
-        if (m->trace_falls || m->trace_state)
+        if (m->trace_falls || m->trace_state || m->trace_balls)
             trace(m);
         if (progress) {
             double now = wall_now();
