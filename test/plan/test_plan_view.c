@@ -28,16 +28,22 @@ static void mate(struct inputs *in, int number, float x, float y, int ball_known
     m->last.ball_age_s = age;
 }
 
+/* The world model's ball, last seen at 0.9 s. */
+static void own_ball(struct inputs *in, float dist, float bearing)
+{
+    in->world.ball.known = 1;
+    in->world.ball.dist = dist;
+    in->world.ball.bearing = bearing;
+    in->world.ball.last_seen = 900000;
+}
+
 static void test_own_ball_is_put_in_the_field_frame(void **state)
 {
     (void)state;
     struct cb_plan_params p = fixture_params();
     struct inputs in;
     inputs_init(&in);
-    in.world.ball.known = 1;
-    in.world.ball.dist = 1.0f;
-    in.world.ball.bearing = 0.0f; /* straight ahead of a robot facing +y */
-    in.world.ball.last_seen = 900000;
+    own_ball(&in, 1.0f, 0.0f); /* straight ahead of a robot facing +y */
     mate(&in, 3, 0, 0, 1, 2.0f, 2.0f, 0.0f);
     struct cb_plan_view v;
     cb_plan_view_build(&p, 2, 1000000, &in.game, &in.world, &in.pose, &in.team, &v);
@@ -97,9 +103,7 @@ static void test_ball_far_beyond_the_field_is_not_used(void **state)
     struct cb_plan_params p = fixture_params();
     struct inputs in;
     inputs_init(&in);
-    in.world.ball.known = 1;
-    in.world.ball.dist = 3.5f; /* ahead of a robot at (-1, 0) facing +y: y = 3.5, 1.5 m beyond the line */
-    in.world.ball.last_seen = 900000;
+    own_ball(&in, 3.5f, 0.0f); /* ahead of a robot at (-1, 0) facing +y: y = 3.5, 1.5 m beyond the line */
     mate(&in, 3, 0, 0, 1, 4.5f, 0.0f, 0.1f); /* x = 4.5: 1.5 m beyond the goal line */
     mate(&in, 4, 0, 1, 1, 3.8f, 0.0f, 0.5f); /* 0.8 m beyond: a ball just out, used */
     struct cb_plan_view v;

@@ -200,27 +200,34 @@ static void test_no_ball_on_an_empty_carpet_or_without_a_table(void **state)
 
 /* Orange just above the horizon (the scanlines start above_horizon px
  * over it, for the posts) is no ball on the carpet, whatever its radius says. */
+/* Vision with the defaults and the synthetic table, a 320 x 240 camera
+ * pitched down by pitch and a frame of plain carpet. */
+static void start_vision(float pitch, struct cb_vision_params *vp, struct cb_camera *cam)
+{
+    static struct cb_colortable table;
+    cb_vision_default_params(vp);
+    synth_table(&table);
+    synth_camera(pitch, 0.0f, 0.0f, 320, 240, cam);
+    synth_fill(pixels, 320, 240);
+    cb_vision_init(&vision, vp);
+    cb_vision_set_colortable(&vision, &table);
+}
+
 static void test_orange_above_the_horizon_is_not_a_ball(void **state)
 {
     struct cb_vision_params vp;
-    struct cb_colortable table;
     struct cb_camera cam;
     struct cb_image img = {pixels, 320, 240, 0, 0};
     struct cb_percepts out;
     (void)state;
-    cb_vision_default_params(&vp);
-    synth_table(&table);
-    synth_camera(0.0f, 0.0f, 0.0f, 320, 240, &cam);
+    start_vision(0.0f, &vp, &cam);
     float horizon_v = -(cam.horizon_a * 160.0f + cam.horizon_c) / cam.horizon_b;
     assert_true(horizon_v > 20.0f && horizon_v < 220.0f);
-    cb_vision_init(&vision, &vp);
-    cb_vision_set_colortable(&vision, &table);
     /* A ball 5 m ahead is found; the same disc 4 px above the horizon is not. */
     struct cb_vec3 ball = cb_vec3_make(5.0f, 0.0f, 0.043f);
     float u, v, r;
     assert_int_equal(cb_camera_project_point(&cam, ball, &u, &v), 0);
     r = cam.focal_px * tanf(asinf(0.043f / cb_vec3_norm(cb_vec3_sub(ball, cam.camera_to_robot.trans))));
-    synth_fill(pixels, 320, 240);
     synth_disc(pixels, 320, 240, u, v, r);
     cb_vision_step(&vision, &vp, &img, &cam, &out);
     assert_int_equal(out.n_balls, 1);
@@ -233,15 +240,11 @@ static void test_orange_above_the_horizon_is_not_a_ball(void **state)
 static void test_thin_orange_stripe_is_not_a_ball(void **state)
 {
     struct cb_vision_params vp;
-    struct cb_colortable table;
     struct cb_camera cam;
     struct cb_image img = {pixels, 320, 240, 0, 0};
     struct cb_percepts out;
     (void)state;
-    cb_vision_default_params(&vp);
-    synth_table(&table);
-    synth_camera(0.3f, 0.0f, 0.0f, 320, 240, &cam);
-    synth_fill(pixels, 320, 240);
+    start_vision(0.3f, &vp, &cam);
     /* A ring (the red hoop that classifies orange): fill ratio far below a ball's. */
     synth_disc(pixels, 320, 240, 160.0f, 170.0f, 40.0f);
     {
@@ -257,8 +260,6 @@ static void test_thin_orange_stripe_is_not_a_ball(void **state)
                 }
             }
     }
-    cb_vision_init(&vision, &vp);
-    cb_vision_set_colortable(&vision, &table);
     cb_vision_step(&vision, &vp, &img, &cam, &out);
     assert_int_equal(out.n_balls, 0);
 }
