@@ -55,7 +55,7 @@ struct cb_world_model_params {
                                     start the ball (unknown, or outside reset_gate) (0: the first does) */
 };
 
-/* A ball percept outside the estimate's gate, waiting for a second. */
+/* A ball percept that would start the ball (none yet, or beyond reset_gate), waiting for a second. */
 struct cb_ball_candidate {
     int known;
     float dist;    /* m */

@@ -182,7 +182,7 @@ static void predict_ball(const struct cb_world_model_params *p, struct cb_ball_e
  * agrees with it (both are percepts, so twice the observation variance).
  * If not, it becomes the candidate. */
 static int start_confirmed(const struct cb_world_model_params *p, struct cb_ball_candidate *c, float dist,
-                             float bearing)
+                           float bearing)
 {
     if (p->ball_confirm_frames <= 0)
         return 1;
