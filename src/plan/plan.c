@@ -129,7 +129,7 @@ void cb_plan_default_params(struct cb_plan_params *p)
     p->robot_range = 2.0f;
     p->turn_gain = 1.5f;
     p->max_vx = 1.0f;
-    p->max_vy = 0.0f;
+    p->max_vy = 0.5f;
     p->max_turn = 0.6f;
     p->turn_slowdown = 0.7f;
     p->guard_dist = 0.25f;

@@ -117,11 +117,11 @@ static void test_envelope_clamps_turn_and_slows_the_walk_while_turning(void **st
 {
     (void)state;
     struct cb_plan_params p = fixture_params();
-    struct cb_walk_request r = {1.0f, 0.5f, -1.0f};
+    struct cb_walk_request r = {1.0f, 0.8f, -1.0f};
     cb_skills_envelope(&p, &r);
     assert_near(r.vturn, -0.6, 1e-6);          /* max_turn */
     assert_near(r.vx, 1.0 * (1.0 - 0.7), 1e-6); /* full turn: turn_slowdown given up */
-    assert_near(r.vy, 0.0, 1e-6);              /* max_vy 0 */
+    assert_near(r.vy, 0.5, 1e-6);              /* max_vy */
     struct cb_walk_request s = {1.0f, 0.0f, 0.3f};
     cb_skills_envelope(&p, &s);
     assert_near(s.vx, 1.0 - 0.7 * 0.5, 1e-6);
