@@ -8,7 +8,10 @@
  *
  * cb_safe_fall_engine: stiffness down to safe_stiffness, arms in by the body,
  * head level, knees bent (a cb_motion_engine; state struct cb_safe_fall, params
- * struct cb_fall_params). It is done once the robot has lain still for rest_time.
+ * struct cb_fall_params). It is done once the robot has lain still for
+ * rest_time, or rest_max after it began: a robot on the carpet that a limb's
+ * jitter or a nudge keeps above rest_rate still gets up in time (the rules
+ * give 5 s).
  *
  * cb_balance_apply: gyro feedback added to hip and ankle pitch and roll of
  * both legs (rad per rad/s), on a low-passed gyro; reads cb_sensors.gyro. */
@@ -26,6 +29,8 @@ struct cb_fall_params {
     float safe_stiffness;  /* 0..1, during the safe fall */
     float rest_rate;       /* rad/s, |gyro| below this counts as lying still */
     float rest_time;       /* s lying still before the get-up */
+    float rest_max;        /* s in the safe fall after which it is done, still or not (0: no limit) */
+    int roll_check_frame;  /* getup_back.pose frame by which its roll has the robot on its front (0: no check) */
     float arms_in[4];      /* rad, shoulder pitch, shoulder roll, elbow yaw, elbow roll of the left arm (the right mirrors) */
 };
 
@@ -38,6 +43,7 @@ struct cb_fall {
 struct cb_safe_fall {
     float pose[CB_JOINT_COUNT]; /* rad, targets held */
     float still;                /* s lying still */
+    float time;                 /* s since the safe fall began */
 };
 
 struct cb_balance_params {

@@ -16,6 +16,8 @@
  *
  * Playing: from the joint targets at the start, each frame is approached with
  * a smooth (3t^2 - 2t^3) blend over its time; the stiffness is the frame's.
+ * A player with mirror set plays every frame left for right
+ * (cb_keyframe_mirror): the same motion, to the other side.
  * As an engine (cb_keyframe_engine): state struct cb_keyframe_player, params
  * struct cb_keyframe_motion; it can stop only once finished. */
 #ifndef CB_KEYFRAME_H
@@ -45,6 +47,7 @@ struct cb_keyframe_player {
     int frame;                  /* index of the frame being approached */
     float t;                    /* s into it */
     int done;
+    int mirror;                 /* 1: the frames played mirrored left for right; set after init */
 };
 
 /* Parses NUL-terminated pose text; name stands for the file in errors.
@@ -55,6 +58,11 @@ int cb_keyframe_parse_string(const char *text, const char *name, struct cb_keyfr
 int cb_keyframe_load_file(const char *path, struct cb_keyframe_motion *m, struct cb_config_error *err);
 /* The range (rad) of joint j (V3.3, shared/reference/nao-model.md). */
 void cb_motion_joint_range(int j, float *lo, float *hi);
+/* out = in mirrored left for right: each left joint takes its right
+ * partner's angle and back, the rolls and yaws (head, shoulder and hip
+ * roll, elbow yaw and roll, ankle roll) with their sign turned; HipYawPitch,
+ * one motor, keeps its angle. in and out may be the same array. */
+void cb_keyframe_mirror(const float in[CB_JOINT_COUNT], float out[CB_JOINT_COUNT]);
 /* Total duration (s). */
 float cb_keyframe_duration(const struct cb_keyframe_motion *m);
 

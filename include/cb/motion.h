@@ -96,6 +96,7 @@ struct cb_motion {
     int engine;                       /* enum cb_motion_engine_id */
     int special;                      /* the key-frame motion running (enum cb_motion_special) */
     int special_done;                 /* the last requested key-frame motion finished */
+    int getup_mirror;                 /* 1: the next back get-up rolls to the other side (the last one failed) */
     float target[CB_JOINT_COUNT];     /* rad, last commanded targets */
     float blend_from[CB_JOINT_COUNT]; /* rad */
     float blend_left;                 /* s of blending still to go */

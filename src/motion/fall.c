@@ -51,6 +51,7 @@ static void sf_init(void *state, const void *params, const float current[CB_JOIN
     sf->pose[CB_R_ELBOW_YAW] = -p->arms_in[2];
     sf->pose[CB_R_ELBOW_ROLL] = -p->arms_in[3];
     sf->still = 0.0f;
+    sf->time = 0.0f;
 }
 
 static void sf_step(void *state, const void *params, const struct cb_engine_input *in, struct cb_engine_output *out)
@@ -60,6 +61,7 @@ static void sf_step(void *state, const void *params, const struct cb_engine_inpu
     const float *g = in->sensors->gyro;
     float rate = sqrtf(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
     sf->still = rate < p->rest_rate ? sf->still + in->dt : 0.0f;
+    sf->time += in->dt;
     memcpy(out->position, sf->pose, sizeof out->position);
     for (int j = 0; j < CB_JOINT_COUNT; j++)
         out->stiffness[j] = p->safe_stiffness;
@@ -70,7 +72,7 @@ static int sf_done(const void *state, const void *params)
 {
     const struct cb_safe_fall *sf = state;
     const struct cb_fall_params *p = params;
-    return sf->still >= p->rest_time;
+    return sf->still >= p->rest_time || (p->rest_max > 0.0f && sf->time >= p->rest_max);
 }
 
 const struct cb_motion_engine cb_safe_fall_engine = {"safe_fall", sf_init, sf_step, sf_done, sf_done};

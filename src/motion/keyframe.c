@@ -183,6 +183,38 @@ float cb_keyframe_duration(const struct cb_keyframe_motion *m)
     return t;
 }
 
+void cb_keyframe_mirror(const float in[CB_JOINT_COUNT], float out[CB_JOINT_COUNT])
+{
+    /* Partners in enum cb_joint order, and the sign each takes. */
+    static const signed char partner[CB_JOINT_COUNT] = {
+        CB_HEAD_YAW,         CB_HEAD_PITCH,       CB_R_SHOULDER_PITCH, CB_R_SHOULDER_ROLL,  CB_R_ELBOW_YAW,
+        CB_R_ELBOW_ROLL,     CB_R_HIP_YAW_PITCH,  CB_R_HIP_ROLL,       CB_R_HIP_PITCH,      CB_R_KNEE_PITCH,
+        CB_R_ANKLE_PITCH,    CB_R_ANKLE_ROLL,     CB_L_HIP_YAW_PITCH,  CB_L_HIP_ROLL,       CB_L_HIP_PITCH,
+        CB_L_KNEE_PITCH,     CB_L_ANKLE_PITCH,    CB_L_ANKLE_ROLL,     CB_L_SHOULDER_PITCH, CB_L_SHOULDER_ROLL,
+        CB_L_ELBOW_YAW,      CB_L_ELBOW_ROLL};
+    static const signed char sign[CB_JOINT_COUNT] = {-1, 1, 1, -1, -1, -1, 1, -1, 1, 1, 1,
+                                                     -1, 1, -1, 1, 1, 1, -1, 1, -1, -1, -1};
+    float a[CB_JOINT_COUNT];
+    for (int j = 0; j < CB_JOINT_COUNT; j++)
+        a[j] = (float)sign[j] * in[partner[j]];
+    memcpy(out, a, sizeof a);
+}
+
+/* Frame f's angles and stiffness as played. */
+static void frame_as_played(const struct cb_keyframe_player *k, const struct cb_keyframe *f,
+                            float angle[CB_JOINT_COUNT], float stiffness[CB_JOINT_COUNT])
+{
+    memcpy(angle, f->angle, sizeof f->angle);
+    memcpy(stiffness, f->stiffness, sizeof f->stiffness);
+    if (k->mirror) {
+        cb_keyframe_mirror(angle, angle);
+        /* Stiffness has no sign: swap the partners, then undo the signs. */
+        cb_keyframe_mirror(stiffness, stiffness);
+        for (int j = 0; j < CB_JOINT_COUNT; j++)
+            stiffness[j] = fabsf(stiffness[j]);
+    }
+}
+
 static void kf_init(void *state, const void *params, const float current[CB_JOINT_COUNT])
 {
     struct cb_keyframe_player *k = state;
@@ -207,9 +239,10 @@ static void kf_step(void *state, const void *params, const struct cb_engine_inpu
     }
     if (!k->done)
         k->t += in->dt;
+    float angle[CB_JOINT_COUNT], stiffness[CB_JOINT_COUNT];
     while (!k->done && k->t >= m->frames[k->frame].duration) {
         k->t -= m->frames[k->frame].duration;
-        memcpy(k->from, m->frames[k->frame].angle, sizeof k->from);
+        frame_as_played(k, &m->frames[k->frame], k->from, stiffness);
         if (k->frame + 1 == m->n_frames) {
             k->done = 1;
             k->t = 0.0f;
@@ -218,10 +251,11 @@ static void kf_step(void *state, const void *params, const struct cb_engine_inpu
         }
     }
     const struct cb_keyframe *f = &m->frames[k->frame];
+    frame_as_played(k, f, angle, stiffness);
     float s = k->done ? 1.0f : cb_motion_smoothstep(k->t / f->duration);
     for (int j = 0; j < CB_JOINT_COUNT; j++) {
-        out->position[j] = k->done ? f->angle[j] : k->from[j] + (f->angle[j] - k->from[j]) * s;
-        out->stiffness[j] = f->stiffness[j];
+        out->position[j] = k->done ? angle[j] : k->from[j] + (angle[j] - k->from[j]) * s;
+        out->stiffness[j] = stiffness[j];
     }
 }
 

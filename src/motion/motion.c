@@ -27,6 +27,8 @@ static const struct cb_param_desc motion_params[] = {
     P("fall", "safe_stiffness", fall.safe_stiffness, 0.0, 1.0),
     P("fall", "rest_rate", fall.rest_rate, 0.0, 10.0),
     P("fall", "rest_time", fall.rest_time, 0.0, 10.0),
+    P("fall", "rest_max", fall.rest_max, 0.0, 10.0),
+    CB_PARAM_I(struct cb_motion_params, "fall", "roll_check_frame", fall.roll_check_frame, 0, CB_KEYFRAME_MAX_FRAMES),
     PA("fall", "arms_in", fall.arms_in, 4, -2.2, 2.2),
     P("balance", "k_ankle_pitch", balance.k_ankle_pitch, -1.0, 1.0),
     P("balance", "k_hip_pitch", balance.k_hip_pitch, -1.0, 1.0),
@@ -115,6 +117,8 @@ void cb_motion_default_params(struct cb_motion_params *p)
     p->fall.safe_stiffness = 0.1f;
     p->fall.rest_rate = 0.3f;
     p->fall.rest_time = 0.5f;
+    p->fall.rest_max = 2.0f;
+    p->fall.roll_check_frame = 4;
     p->fall.arms_in[0] = 1.4f;
     p->fall.arms_in[1] = 0.05f;
     p->fall.arms_in[2] = -1.2f;
@@ -224,6 +228,8 @@ static void start(struct cb_motion *m, const struct cb_motion_params *p, int e, 
         struct slot s = slot_of(m, p, e);
         s.engine->init(s.state, s.params, m->target);
     }
+    if (e == CB_ENGINE_KEYFRAME)
+        m->keyframe.mirror = special == CB_SPECIAL_GETUP_BACK && m->getup_mirror;
     if (e == CB_ENGINE_STATIC)
         m->stat.legs = p->legs;
     m->blend_left = is_walk(e) ? p->transition_time : 0.0f;
@@ -265,6 +271,16 @@ static int wanted(const struct cb_motion_params *p, const struct cb_motion_reque
 static int is_getup(const struct cb_motion *m)
 {
     return m->engine == CB_ENGINE_KEYFRAME && (m->special == CB_SPECIAL_GETUP_FRONT || m->special == CB_SPECIAL_GETUP_BACK);
+}
+
+/* The back get-up rolls onto the front first, open loop; a roll that fell
+ * back (a leg or an arm caught, a robot beside) leaves the robot on its back,
+ * where the rest of the motion cannot lift it: better to start over at once,
+ * rolling to the other side, than to play the 6 s out. */
+static int roll_failed(const struct cb_motion *m, const struct cb_motion_params *p, const struct cb_sensors *s)
+{
+    return m->special == CB_SPECIAL_GETUP_BACK && p->fall.roll_check_frame > 0 &&
+           m->keyframe.frame == p->fall.roll_check_frame && !m->keyframe.done && s->torso_angle[1] < 0.0f;
 }
 
 /* The yaw (rad) of a frame's x axis about the parent's z. */
@@ -401,11 +417,17 @@ void cb_motion_step(struct cb_motion *m, const struct cb_motion_params *p, const
         if (m->engine == CB_ENGINE_LIMP) {
             start(m, p, CB_ENGINE_STAND, 0);
         } else if (m->engine == CB_ENGINE_KEYFRAME) {
-            if (s.engine->is_done(s.state, s.params)) {
-                if (is_getup(m) && m->fallen)
+            if (roll_failed(m, p, sensors)) {
+                m->getup_mirror ^= 1;
+                start(m, p, CB_ENGINE_SAFE_FALL, 0);
+            } else if (s.engine->is_done(s.state, s.params)) {
+                if (is_getup(m) && m->fallen) {
+                    m->getup_mirror ^= 1;
                     start(m, p, CB_ENGINE_SAFE_FALL, 0); /* the get-up failed: lie still and retry */
-                else {
-                    if (!is_getup(m))
+                } else {
+                    if (is_getup(m))
+                        m->getup_mirror = 0; /* up: the next one rolls the tuned way first */
+                    else
                         m->special_done = 1;
                     start(m, p, CB_ENGINE_STAND, 0);
                 }

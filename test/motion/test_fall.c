@@ -87,6 +87,28 @@ static void test_safe_fall_lowers_stiffness_and_brings_the_arms_in(void **state)
     assert_true(cb_safe_fall_engine.is_done(&sf, &mp.fall));
 }
 
+/* Lying but jittering above rest_rate (a limb on the carpet): the get-up
+ * still starts rest_max after the fall began. */
+static void test_safe_fall_ends_at_rest_max_while_jittering(void **state)
+{
+    (void)state;
+    struct cb_safe_fall sf;
+    struct cb_sensors s;
+    struct cb_engine_input in = {NULL, 0, &s, 0.01f};
+    struct cb_engine_output out;
+    memset(&s, 0, sizeof s);
+    cb_motion_default_params(&mp);
+    cb_safe_fall_engine.init(&sf, &mp.fall, mp.stand_pose);
+    int cycles = (int)lroundf(mp.fall.rest_max * 100.0f);
+    for (int i = 0; i < cycles + 2; i++) {
+        if (i == cycles - 2)
+            assert_false(cb_safe_fall_engine.is_done(&sf, &mp.fall));
+        s.gyro[2] = i % 20 == 0 ? 0.5f : 0.1f; /* a spike above rest_rate every 0.2 s */
+        cb_safe_fall_engine.step(&sf, &mp.fall, &in, &out);
+    }
+    assert_true(cb_safe_fall_engine.is_done(&sf, &mp.fall));
+}
+
 /* A forward pitch rate of 1 rad/s, fully filtered: ankles +k_ankle_pitch, hips +k_hip_pitch. */
 static void test_balance_feeds_the_gyro_into_ankles_and_hips(void **state)
 {
@@ -116,6 +138,7 @@ int main(void)
         cmocka_unit_test(test_lying_on_the_front_or_back_is_told_apart),
         cmocka_unit_test(test_lying_front_is_kept_when_the_roll_reads_near_pi),
         cmocka_unit_test(test_safe_fall_lowers_stiffness_and_brings_the_arms_in),
+        cmocka_unit_test(test_safe_fall_ends_at_rest_max_while_jittering),
         cmocka_unit_test(test_balance_feeds_the_gyro_into_ankles_and_hips),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -150,6 +150,74 @@ static void test_player_interpolates_and_finishes(void **state)
     assert_near(out.position[CB_L_KNEE_PITCH], 52 * CB_PI / 180, 1e-6);
 }
 
+/* Left and right change places; rolls and yaws turn sign, pitches do not. */
+static void test_mirror_swaps_the_sides_and_turns_rolls_and_yaws(void **state)
+{
+    (void)state;
+    float a[CB_JOINT_COUNT], b[CB_JOINT_COUNT];
+    for (int j = 0; j < CB_JOINT_COUNT; j++)
+        a[j] = 0.01f * (float)(j + 1);
+    cb_keyframe_mirror(a, b);
+    assert_near(b[CB_HEAD_YAW], -a[CB_HEAD_YAW], 0);
+    assert_near(b[CB_HEAD_PITCH], a[CB_HEAD_PITCH], 0);
+    assert_near(b[CB_L_SHOULDER_PITCH], a[CB_R_SHOULDER_PITCH], 0);
+    assert_near(b[CB_R_SHOULDER_ROLL], -a[CB_L_SHOULDER_ROLL], 0);
+    assert_near(b[CB_L_ELBOW_YAW], -a[CB_R_ELBOW_YAW], 0);
+    assert_near(b[CB_L_HIP_YAW_PITCH], a[CB_R_HIP_YAW_PITCH], 0);
+    assert_near(b[CB_R_HIP_ROLL], -a[CB_L_HIP_ROLL], 0);
+    assert_near(b[CB_L_KNEE_PITCH], a[CB_R_KNEE_PITCH], 0);
+    assert_near(b[CB_R_ANKLE_ROLL], -a[CB_L_ANKLE_ROLL], 0);
+    cb_keyframe_mirror(b, b);
+    for (int j = 0; j < CB_JOINT_COUNT; j++)
+        assert_near(b[j], a[j], 0);
+}
+
+/* Every shipped pose, mirrored, is inside the joint ranges (they are symmetric). */
+static void test_mirrored_shipped_motions_stay_in_range(void **state)
+{
+    (void)state;
+    struct cb_config_error err;
+    for (int i = 0; i < CB_SPECIAL_NUM; i++) {
+        char path[128];
+        snprintf(path, sizeof path, "config/motions/%s.pose", cb_motion_special_name(i));
+        assert_int_equal(cb_keyframe_load_file(path, &motion, &err), 0);
+        for (int f = 0; f < motion.n_frames; f++) {
+            float m[CB_JOINT_COUNT];
+            cb_keyframe_mirror(motion.frames[f].angle, m);
+            for (int j = 0; j < CB_JOINT_COUNT; j++) {
+                float lo, hi;
+                cb_motion_joint_range(j, &lo, &hi);
+                assert_true(m[j] >= lo - 0.01f && m[j] <= hi + 0.01f);
+            }
+        }
+    }
+}
+
+/* A mirrored player reaches the mirrored frame: a left hip roll becomes the
+ * right one, turned. */
+static void test_mirrored_player_plays_the_other_side(void **state)
+{
+    (void)state;
+    char text[512];
+    snprintf(text, sizeof text, "cerberus-pose 1\nframe 0.1 %s\n", STAND);
+    assert_int_equal(parse(text, NULL), 0);
+    motion.frames[0].angle[CB_L_HIP_ROLL] = 0.2f;
+    motion.frames[0].stiffness[CB_L_HIP_ROLL] = 0.5f;
+    struct cb_keyframe_player k;
+    float start[CB_JOINT_COUNT] = {0};
+    struct cb_sensors s;
+    struct cb_engine_input in = {NULL, 0, &s, 0.1f};
+    struct cb_engine_output out;
+    memset(&s, 0, sizeof s);
+    cb_keyframe_engine.init(&k, &motion, start);
+    k.mirror = 1;
+    cb_keyframe_engine.step(&k, &motion, &in, &out);
+    assert_true(cb_keyframe_engine.is_done(&k, &motion));
+    assert_near(out.position[CB_R_HIP_ROLL], -0.2, 1e-6);
+    assert_near(out.stiffness[CB_R_HIP_ROLL], 0.5, 1e-6);
+    assert_near(out.position[CB_L_HIP_ROLL], -motion.frames[0].angle[CB_R_HIP_ROLL], 1e-6);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -164,6 +232,9 @@ int main(void)
         cmocka_unit_test(test_no_frames_and_too_many_frames_are_rejected),
         cmocka_unit_test(test_missing_file_is_an_error),
         cmocka_unit_test(test_player_interpolates_and_finishes),
+        cmocka_unit_test(test_mirror_swaps_the_sides_and_turns_rolls_and_yaws),
+        cmocka_unit_test(test_mirrored_shipped_motions_stay_in_range),
+        cmocka_unit_test(test_mirrored_player_plays_the_other_side),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -178,6 +178,48 @@ static void test_lying_on_the_back_picks_the_back_get_up(void **state)
     assert_int_equal(motion.special, CB_SPECIAL_GETUP_BACK);
 }
 
+/* Runs until the back get-up has been under way for s seconds. */
+static void run_into_back_getup(struct rig *r, float s)
+{
+    int guard = 0;
+    while (!(motion.engine == CB_ENGINE_KEYFRAME && motion.special == CB_SPECIAL_GETUP_BACK) && guard++ < 1000)
+        run(r, 1);
+    run(r, (int)lroundf(s * 100.0f));
+}
+
+/* Still on the back when the roll should be over (the shipped
+ * roll_check_frame 4 begins 1.6 s in): abandoned at once for the safe fall,
+ * and the next try rolls to the other side. */
+static void test_back_getup_left_on_the_back_starts_over_mirrored(void **state)
+{
+    (void)state;
+    struct rig r;
+    rig_init(&r);
+    r.s.torso_angle[1] = -1.5f;
+    run_into_back_getup(&r, 1.5f);
+    assert_int_equal(motion.engine, CB_ENGINE_KEYFRAME);
+    assert_int_equal(motion.keyframe.mirror, 0);
+    run(&r, 20);
+    assert_int_equal(motion.engine, CB_ENGINE_SAFE_FALL);
+    run_into_back_getup(&r, 0.1f);
+    assert_int_equal(motion.keyframe.mirror, 1);
+}
+
+/* On the front after the roll: the get-up plays on to its end. */
+static void test_back_getup_that_rolled_over_plays_on(void **state)
+{
+    (void)state;
+    struct rig r;
+    rig_init(&r);
+    r.s.torso_angle[1] = -1.5f;
+    run_into_back_getup(&r, 1.2f);
+    r.s.torso_angle[1] = 1.4f;
+    run(&r, 100);
+    assert_int_equal(motion.engine, CB_ENGINE_KEYFRAME);
+    assert_int_equal(motion.special, CB_SPECIAL_GETUP_BACK);
+    assert_true(motion.keyframe.frame > params.fall.roll_check_frame);
+}
+
 /* Walking forward with perfect tracking: the odometry moves forward, not sideways. */
 static void test_forward_walk_odometry_moves_forward(void **state)
 {
@@ -312,6 +354,8 @@ int main(void)
         cmocka_unit_test(test_limp_drops_stiffness_at_once),
         cmocka_unit_test(test_fall_runs_safe_fall_then_the_matching_get_up),
         cmocka_unit_test(test_lying_on_the_back_picks_the_back_get_up),
+        cmocka_unit_test(test_back_getup_left_on_the_back_starts_over_mirrored),
+        cmocka_unit_test(test_back_getup_that_rolled_over_plays_on),
         cmocka_unit_test(test_forward_walk_odometry_moves_forward),
         cmocka_unit_test(test_turn_command_turns_the_kinematic_odometry),
         cmocka_unit_test(test_yaw_gyro_turns_the_odometry),
