@@ -31,6 +31,7 @@ struct match {
     double stuck_walk_s[CB_MAX_ROBOTS];
     int team[CB_MAX_ROBOTS], number[CB_MAX_ROBOTS];
     int was_fallen[CB_MAX_ROBOTS]; /* CB_MATCH_FALLS trace */
+    int was_removed[CB_MAX_ROBOTS]; /* ... its removals so far */
     uint32_t ball_frame[CB_MAX_ROBOTS]; /* CB_MATCH_BALLS trace */
     int trace_balls;
     int trace_every;
@@ -292,7 +293,7 @@ static void watch(struct match *m, struct sim_match_result *res, int r)
 }
 
 /* CB_MATCH_FALLS: every fall, with what the robot was doing and how near
- * the nearest other robot was. */
+ * the nearest other robot was; every removal, with the rule that took it. */
 static void trace_falls(struct match *m)
 {
     struct sim_world *w = &m->world;
@@ -316,6 +317,16 @@ static void trace_falls(struct match *m)
             fprintf(stderr, "%.2f\n", best);
         }
         m->was_fallen[r] = w->robots[r].fallen;
+        const struct sim_referee_robot *rr = &m->ref.robots[r];
+        int removed = rr->removals_fallen + rr->removals_leaving;
+        if (removed != m->was_removed[r]) {
+            if (rr->penalty == SIM_PENALTY_LEAVING)
+                fprintf(stderr, "removal t=%.1f r%d leaving the field\n", (double)w->now * 1e-6, r);
+            else
+                fprintf(stderr, "removal t=%.1f r%d fallen: %.1f s lying without a get-up, %.1f s down\n",
+                        (double)w->now * 1e-6, r, rr->pickup_lying_s, rr->pickup_down_s);
+            m->was_removed[r] = removed;
+        }
     }
 }
 

@@ -202,6 +202,8 @@ static void robot_rules(struct sim_referee *ref, struct sim_world *w, double dt)
         rr->lying_s = fallen && !getting_up ? rr->lying_s + dt : 0.0;
         if (rr->lying_s > ref->params.getup_start_s || rr->down_s > ref->params.fallen_limit_s) {
             rr->removals_fallen++;
+            rr->pickup_lying_s = rr->lying_s;
+            rr->pickup_down_s = rr->down_s;
             remove_robot(ref, w, r, SIM_PENALTY_PICKUP);
             continue;
         }

@@ -56,6 +56,7 @@ struct sim_referee_robot {
     double lying_s;         /* s fallen and not getting up, without a break */
     double down_s;          /* s fallen without a break, get-ups included */
     int removals_fallen, removals_leaving;
+    double pickup_lying_s, pickup_down_s; /* lying_s, down_s at the last pick-up (which rule took it) */
     int goals;              /* goals it scored (touched last) */
     uint32_t returns;       /* return packets accepted from it */
     double last_return_s;   /* s of sim time, when the last one came */
