@@ -632,10 +632,10 @@ done:
 void sim_match_print_json(FILE *f, const struct sim_match_args *a, const struct sim_match_result *res)
 {
     fprintf(f,
-            "{\"seed\":%llu,\"goals_home\":%d,\"goals_away\":%d,\"falls\":%d,\"crashes\":%d,\"stuck\":%d,"
+            "{\"seed\":%llu,\"goals_home\":%d,\"goals_away\":%d,\"falls\":%d,\"removals\":%d,\"crashes\":%d,\"stuck\":%d,"
             "\"ball_lost\":%d,\"loc_err_med\":%.3f,\"msgs_sent\":%llu,\"loss\":%.2f,\"sim_s\":%.1f,\"cpu_s\":%.1f,"
             "\"finished\":%d}\n",
-            (unsigned long long)a->seed, res->score[0], res->score[1], res->falls, res->crashes, res->stuck,
+            (unsigned long long)a->seed, res->score[0], res->score[1], res->falls, res->removals, res->crashes, res->stuck,
             res->ball_lost, res->loc_err_med, (unsigned long long)res->msgs_sent, a->loss, res->sim_s, res->cpu_s,
             res->finished);
 }

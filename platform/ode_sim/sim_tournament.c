@@ -87,12 +87,13 @@ static void collect(struct child *c, int status, struct sim_tournament_result *r
     }
     c->out[c->len] = '\0';
     close(c->fd);
-    int home = 0, away = 0, crashes = 0, stuck = 0, lost = 0, falls = 0;
+    int home = 0, away = 0, crashes = 0, stuck = 0, lost = 0, falls = 0, removals = 0;
     int ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && json_int(c->out, "goals_home", &home) == 0 &&
              json_int(c->out, "goals_away", &away) == 0 && json_int(c->out, "crashes", &crashes) == 0;
     json_int(c->out, "stuck", &stuck);
     json_int(c->out, "ball_lost", &lost);
     json_int(c->out, "falls", &falls);
+    json_int(c->out, "removals", &removals);
     res->games++;
     if (!ok || crashes) {
         res->crashes++;
@@ -103,6 +104,7 @@ static void collect(struct child *c, int status, struct sim_tournament_result *r
     res->stuck += stuck;
     res->ball_lost += lost;
     res->falls += falls;
+    res->removals += removals;
     res->wins += home > away;
     res->draws += home == away;
     res->losses += home < away;

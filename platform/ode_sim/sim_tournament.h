@@ -26,7 +26,7 @@ struct sim_tournament_args {
 struct sim_tournament_result {
     int games, wins, draws, losses;
     int crashes;               /* games whose process failed or reported a crash */
-    int stuck, ball_lost, falls;
+    int stuck, ball_lost, falls, removals; /* removals: robots the referee took off (fallen, leaving) */
     double goal_diff_mean, goal_diff_se;
     double win_rate, draw_rate;
 };
