@@ -62,6 +62,23 @@ struct cb_pose2d cb_actions_approach_pose(const struct cb_plan_params *p, struct
     return cb_pose2d_make(at.x, at.y, heading);
 }
 
+struct cb_vec2 cb_actions_push_target(const struct cb_plan_params *p, struct cb_vec2 ball, struct cb_vec2 goal_opp)
+{
+    float d = p->market.approach_dist;
+    float room = ball.x + 0.5f * cb_field_2008.length - p->end_line_margin; /* m the approach pose may lie behind the ball */
+    struct cb_vec2 u = cb_vec2_sub(goal_opp, ball);
+    float n = cb_vec2_norm(u);
+    if (d <= 0.0f || n < 1e-6f || d * u.x / n <= room)
+        return goal_opp;
+    float c = clampf(room / d, 0.0f, 1.0f), s = ball.y >= 0.0f ? 1.0f : -1.0f;
+    return cb_vec2_add(ball, cb_vec2_make(n * c, s * n * sqrtf(1.0f - c * c)));
+}
+
+static struct cb_vec2 push_to(const struct cb_plan_params *p, const struct cb_plan_view *v)
+{
+    return cb_actions_push_target(p, v->ball, v->goal_opp);
+}
+
 int cb_actions_ball_at_foot(const struct cb_plan_params *p, struct cb_vec2 ball_rel, int *leg)
 {
     *leg = ball_rel.y >= 0.0f ? CB_FOOT_LEFT : CB_FOOT_RIGHT;
@@ -123,7 +140,7 @@ static int push_ready(const struct cb_plan_params *p, const struct cb_plan_view 
     float d = cb_vec2_norm(v->ball_rel);
     return v->ball_own && v->ball_age_s < 0.5f && v->ball_rel.x > 0.0f &&
            d < p->market.approach_dist + p->charge_reach &&
-           fabsf(atan2f(v->ball_rel.y, v->ball_rel.x)) < p->charge_bearing && facing(v, v->goal_opp, face_tol);
+           fabsf(atan2f(v->ball_rel.y, v->ball_rel.x)) < p->charge_bearing && facing(v, push_to(p, v), face_tol);
 }
 
 static int applies_dribble(const struct cb_plan_params *p, const struct cb_plan_view *v)
@@ -132,15 +149,15 @@ static int applies_dribble(const struct cb_plan_params *p, const struct cb_plan_
 }
 
 /* The robot is behind the ball (the ball between it and the goal, roughly). */
-static int behind_ball(const struct cb_plan_view *v)
+static int behind_ball(const struct cb_plan_params *p, const struct cb_plan_view *v)
 {
-    struct cb_vec2 to_goal = cb_vec2_sub(v->goal_opp, v->ball), from_ball = cb_vec2_sub(me_xy(v), v->ball);
+    struct cb_vec2 to_goal = cb_vec2_sub(push_to(p, v), v->ball), from_ball = cb_vec2_sub(me_xy(v), v->ball);
     return cb_vec2_dot(from_ball, to_goal) < 0.0f;
 }
 
 static int applies_near_ball(const struct cb_plan_params *p, const struct cb_plan_view *v)
 {
-    return v->ball_known && cb_vec2_dist(me_xy(v), v->ball) < p->near_ball && behind_ball(v);
+    return v->ball_known && cb_vec2_dist(me_xy(v), v->ball) < p->near_ball && behind_ball(p, v);
 }
 
 static int applies_ball_known(const struct cb_plan_params *p, const struct cb_plan_view *v)
@@ -204,7 +221,7 @@ static void push(const struct cb_plan_params *p, const struct cb_plan_view *v, s
     walk(out);
     out->walk.vx = 1.0f;
     if (v->ball_own && v->ball_age_s < 0.5f && v->ball_rel.x > 0.3f) {
-        float to_goal = cb_angle_diff(cb_vec2_angle(cb_vec2_sub(v->goal_opp, me_xy(v))), v->me.theta);
+        float to_goal = cb_angle_diff(cb_vec2_angle(cb_vec2_sub(push_to(p, v), me_xy(v))), v->me.theta);
         float on_ball = atan2f(v->ball_rel.y, v->ball_rel.x);
         out->walk.vturn = clampf(p->turn_gain * (on_ball + 0.3f * to_goal), -0.3f, 0.3f);
         cb_skills_track_ball(p, v->ball_rel, &out->head);
@@ -234,8 +251,8 @@ static void act_go_to_ball(const struct cb_plan_params *p, const struct cb_plan_
                            struct cb_motion_request *out)
 {
     (void)pl;
-    struct cb_pose2d target = cb_actions_approach_pose(p, v->ball, v->goal_opp);
-    struct cb_vec2 to_goal = cb_vec2_sub(v->goal_opp, v->ball), from_ball = cb_vec2_sub(me_xy(v), v->ball);
+    struct cb_pose2d target = cb_actions_approach_pose(p, v->ball, push_to(p, v));
+    struct cb_vec2 to_goal = cb_vec2_sub(push_to(p, v), v->ball), from_ball = cb_vec2_sub(me_xy(v), v->ball);
     /* On the goal side of the ball the straight way pushes it home: first to
      * a point beside the ball, on the robot's side of the ball-goal line, as
      * far from it as the approach point (where the camera still sees it). */
@@ -255,7 +272,7 @@ static void act_align(const struct cb_plan_params *p, const struct cb_plan_view 
                       struct cb_motion_request *out)
 {
     (void)pl;
-    go_round_ball(p, v, cb_actions_approach_pose(p, v->ball, v->goal_opp), out);
+    go_round_ball(p, v, cb_actions_approach_pose(p, v->ball, push_to(p, v)), out);
     head_on_ball(p, v, out);
 }
 
@@ -324,12 +341,26 @@ static int robot_ahead(const struct cb_plan_params *p, const struct cb_plan_view
     return 0;
 }
 
+/* Whether walking dir (+1 forward, -1 back) for ESCAPE_LOOK m stays inside the lines. */
+#define ESCAPE_LOOK 0.5f
+static int stays_on_field(const struct cb_plan_view *v, float dir)
+{
+    const struct cb_field *f = &cb_field_2008;
+    struct cb_vec2 to = cb_pose2d_transform(v->me, cb_vec2_make(dir * ESCAPE_LOOK, 0.0f));
+    return fabsf(to.x) <= 0.5f * f->length && fabsf(to.y) <= 0.5f * f->width;
+}
+
 /* Away from a ball lost within the camera's blind ring: forward when the
  * robot faces the opponent half with no robot ahead (fast, and a ball
- * still at its feet goes the right way), else back (the CPG walk's backward steps are 5x slower). */
+ * still at its feet goes the right way), else back (the CPG walk's backward
+ * steps are 5x slower). Never over a line: the referee takes off a robot
+ * that walks out, and a search has no reason to. */
 static void escape(const struct cb_plan_params *p, const struct cb_plan_view *v, struct cb_motion_request *out)
 {
-    out->walk.vx = v->me_valid && fabsf(v->me.theta) < 0.5f * CB_PI && !robot_ahead(p, v) ? 1.0f : -0.6f;
+    float dir = v->me_valid && fabsf(v->me.theta) < 0.5f * CB_PI && !robot_ahead(p, v) ? 1.0f : -1.0f;
+    if (v->me_valid && !stays_on_field(v, dir))
+        dir = stays_on_field(v, -dir) ? -dir : 0.0f;
+    out->walk.vx = dir > 0.0f ? 1.0f : dir < 0.0f ? -0.6f : 0.0f;
 }
 
 static void act_search(const struct cb_plan_params *p, const struct cb_plan_view *v, struct cb_plan *pl,
@@ -394,7 +425,7 @@ static void act_clear(const struct cb_plan_params *p, const struct cb_plan_view 
     /* Any way forward will do: the goalkeeper pushes with twice the tolerance. */
     if (v->charging || push_ready(p, v, 2.0f * p->align_tol))
         push(p, v, pl, out, 2.0f * p->align_tol);
-    else if (cb_vec2_dist(me_xy(v), v->ball) < p->near_ball && behind_ball(v))
+    else if (cb_vec2_dist(me_xy(v), v->ball) < p->near_ball && behind_ball(p, v))
         act_align(p, v, pl, out);
     else
         act_go_to_ball(p, v, pl, out);

@@ -22,6 +22,44 @@ static void test_approach_pose_is_behind_the_ball_facing_the_target(void **state
     assert_near(a.theta, 0.0, 1e-6);
 }
 
+static void test_push_in_the_field_goes_at_the_goal(void **state)
+{
+    (void)state;
+    struct cb_plan_params p = fixture_params();
+    struct cb_vec2 t = cb_actions_push_target(&p, cb_vec2_make(-2.0f, 0.5f), cb_vec2_make(3, 0));
+    assert_near(t.x, 3.0, 1e-6);
+    assert_near(t.y, 0.0, 1e-6);
+}
+
+/* Ball (-2.7, 0.3) by the own end line (-3): lining up 0.6 m behind it on
+ * the way to the goal would be at x = -3.3, in the own goal. With
+ * end_line_margin 0.2 the approach pose may lie 0.1 m behind the ball:
+ * cos = 0.1 / 0.6, out to the ball's (+y) side, the pose at x = -2.8. */
+static void test_push_by_the_own_end_line_goes_out_to_the_side(void **state)
+{
+    (void)state;
+    struct cb_plan_params p = fixture_params();
+    p.end_line_margin = 0.2f;
+    struct cb_vec2 ball = cb_vec2_make(-2.7f, 0.3f), goal = cb_vec2_make(3, 0);
+    struct cb_vec2 t = cb_actions_push_target(&p, ball, goal);
+    float h = cb_vec2_angle(cb_vec2_sub(t, ball));
+    assert_near(cosf(h), 0.1 / 0.6, 1e-4);
+    assert_true(sinf(h) > 0.0f);
+    struct cb_pose2d a = cb_actions_approach_pose(&p, ball, t);
+    assert_near(a.x, -2.8, 1e-4);
+}
+
+/* A ball on the own end line, on the -y side: pushed straight to that side. */
+static void test_push_from_the_own_end_line_goes_straight_to_the_side(void **state)
+{
+    (void)state;
+    struct cb_plan_params p = fixture_params();
+    struct cb_vec2 ball = cb_vec2_make(-3.0f, -0.5f);
+    struct cb_vec2 t = cb_actions_push_target(&p, ball, cb_vec2_make(3, 0));
+    assert_near(t.x, ball.x, 1e-5);
+    assert_true(t.y < ball.y - 1.0f);
+}
+
 static void test_approach_pose_stays_on_the_field(void **state)
 {
     (void)state;
@@ -330,6 +368,20 @@ static void test_search_backs_out_of_the_blind_ring_facing_the_own_half(void **s
 
 /* With a robot just ahead, walking out of the blind ring forward would
  * run into it: the robot backs out instead. */
+/* Facing the opponent half but 0.3 m from the side line, heading out: the
+ * walk forward would cross the line, so it backs out instead. */
+static void test_search_does_not_walk_out_over_a_line(void **state)
+{
+    (void)state;
+    struct cb_plan_params p = fixture_params();
+    struct cb_plan pl = fresh_plan(&p);
+    struct cb_plan_view v = lost_in_blind_ring(1.2f, &pl);
+    v.me = cb_pose2d_make(1.0f, 0.5f * cb_field_2008.width - 0.3f, 1.2f);
+    struct cb_motion_request out;
+    cb_actions_act(CB_ACTION_SEARCH_BALL, &p, &v, &pl, &out);
+    assert_true(out.walk.vx < 0.0f);
+}
+
 static void test_search_backs_out_of_the_blind_ring_with_a_robot_ahead(void **state)
 {
     (void)state;
@@ -394,6 +446,9 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_approach_pose_is_behind_the_ball_facing_the_target),
         cmocka_unit_test(test_approach_pose_stays_on_the_field),
+        cmocka_unit_test(test_push_in_the_field_goes_at_the_goal),
+        cmocka_unit_test(test_push_by_the_own_end_line_goes_out_to_the_side),
+        cmocka_unit_test(test_push_from_the_own_end_line_goes_straight_to_the_side),
         cmocka_unit_test(test_ball_at_foot_and_the_leg_on_its_side),
         cmocka_unit_test(test_shoot_applies_at_the_ball_facing_the_goal_in_range),
         cmocka_unit_test(test_shoot_does_not_apply_out_of_range_or_facing_away),
@@ -413,6 +468,7 @@ int main(void)
         cmocka_unit_test(test_search_walks_out_of_the_blind_ring_facing_the_opponent_half),
         cmocka_unit_test(test_search_backs_out_of_the_blind_ring_facing_the_own_half),
         cmocka_unit_test(test_search_backs_out_of_the_blind_ring_with_a_robot_ahead),
+        cmocka_unit_test(test_search_does_not_walk_out_over_a_line),
         cmocka_unit_test(test_chain_takes_the_first_action_that_applies),
         cmocka_unit_test(test_chain_where_none_applies_stands),
         cmocka_unit_test(test_ready_position_walks_to_the_kickoff_spot),
