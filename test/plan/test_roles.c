@@ -36,6 +36,21 @@ static void test_default_defender_plays_a_ball_that_comes_to_it(void **state)
     assert_int_equal(cb_actions_run_chain(r.chain, r.n_chain, &p, &far, &pl, &out), CB_ACTION_BLOCK);
 }
 
+/* The ball in the own penalty area (x < -2.4), the defender beside it,
+ * not behind it: it goes to clear it rather than block. */
+static void test_default_defender_clears_its_penalty_area(void **state)
+{
+    (void)state;
+    struct cb_plan_params p = fixture_params();
+    struct cb_plan_role r;
+    assert_int_equal(cb_roles_make(&p, CB_PLAN_ROLE_DEFENDER, &r), 0);
+    struct cb_plan pl;
+    cb_plan_init(&pl, &p);
+    struct cb_motion_request out;
+    struct cb_plan_view v = fixture_view(3, cb_pose2d_make(-2.0f, 1.0f, 0), cb_vec2_make(-2.7f, 0.2f));
+    assert_int_equal(cb_actions_run_chain(r.chain, r.n_chain, &p, &v, &pl, &out), CB_ACTION_CLEAR_BALL);
+}
+
 static void test_factory_stops_a_chain_at_none(void **state)
 {
     (void)state;
@@ -200,6 +215,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_factory_builds_the_attacker_chain_of_the_config),
         cmocka_unit_test(test_default_defender_plays_a_ball_that_comes_to_it),
+        cmocka_unit_test(test_default_defender_clears_its_penalty_area),
         cmocka_unit_test(test_factory_stops_a_chain_at_none),
         cmocka_unit_test(test_factory_refuses_an_unknown_role),
         cmocka_unit_test(test_config_refuses_an_unknown_action_name),
