@@ -65,26 +65,43 @@ static void test_lying_front_is_kept_when_the_roll_reads_near_pi(void **state)
     assert_int_equal(f.lying_front, 0);
 }
 
+/* A safe fall begun from the stand pose, sensors at rest, 10 ms cycles. */
+struct safe_fall_rig {
+    struct cb_safe_fall sf;
+    struct cb_sensors s;
+    struct cb_engine_input in;
+    struct cb_engine_output out;
+};
+
+static void safe_fall_rig_init(struct safe_fall_rig *r)
+{
+    memset(r, 0, sizeof *r);
+    r->in.sensors = &r->s;
+    r->in.dt = 0.01f;
+    cb_motion_default_params(&mp);
+    cb_safe_fall_engine.init(&r->sf, &mp.fall, mp.stand_pose);
+}
+
+static void safe_fall_step(struct safe_fall_rig *r)
+{
+    cb_safe_fall_engine.step(&r->sf, &mp.fall, &r->in, &r->out);
+}
+
 static void test_safe_fall_lowers_stiffness_and_brings_the_arms_in(void **state)
 {
     (void)state;
-    struct cb_safe_fall sf;
-    struct cb_sensors s;
-    struct cb_engine_input in = {NULL, 0, &s, 0.01f};
-    struct cb_engine_output out;
-    memset(&s, 0, sizeof s);
-    cb_motion_default_params(&mp);
-    cb_safe_fall_engine.init(&sf, &mp.fall, mp.stand_pose);
-    s.gyro[1] = 3.0f; /* still moving */
-    cb_safe_fall_engine.step(&sf, &mp.fall, &in, &out);
-    assert_false(cb_safe_fall_engine.is_done(&sf, &mp.fall));
-    assert_near(out.stiffness[CB_L_HIP_PITCH], mp.fall.safe_stiffness, 0);
-    assert_near(out.position[CB_L_ELBOW_ROLL], mp.fall.arms_in[3], 0);
-    assert_near(out.position[CB_R_ELBOW_ROLL], -mp.fall.arms_in[3], 0);
-    s.gyro[1] = 0.0f;
+    struct safe_fall_rig r;
+    safe_fall_rig_init(&r);
+    r.s.gyro[1] = 3.0f; /* still moving */
+    safe_fall_step(&r);
+    assert_false(cb_safe_fall_engine.is_done(&r.sf, &mp.fall));
+    assert_near(r.out.stiffness[CB_L_HIP_PITCH], mp.fall.safe_stiffness, 0);
+    assert_near(r.out.position[CB_L_ELBOW_ROLL], mp.fall.arms_in[3], 0);
+    assert_near(r.out.position[CB_R_ELBOW_ROLL], -mp.fall.arms_in[3], 0);
+    r.s.gyro[1] = 0.0f;
     for (int i = 0; i < 60; i++)
-        cb_safe_fall_engine.step(&sf, &mp.fall, &in, &out);
-    assert_true(cb_safe_fall_engine.is_done(&sf, &mp.fall));
+        safe_fall_step(&r);
+    assert_true(cb_safe_fall_engine.is_done(&r.sf, &mp.fall));
 }
 
 /* Lying but jittering above rest_rate (a limb on the carpet): the get-up
@@ -92,21 +109,16 @@ static void test_safe_fall_lowers_stiffness_and_brings_the_arms_in(void **state)
 static void test_safe_fall_ends_at_rest_max_while_jittering(void **state)
 {
     (void)state;
-    struct cb_safe_fall sf;
-    struct cb_sensors s;
-    struct cb_engine_input in = {NULL, 0, &s, 0.01f};
-    struct cb_engine_output out;
-    memset(&s, 0, sizeof s);
-    cb_motion_default_params(&mp);
-    cb_safe_fall_engine.init(&sf, &mp.fall, mp.stand_pose);
+    struct safe_fall_rig r;
+    safe_fall_rig_init(&r);
     int cycles = (int)lroundf(mp.fall.rest_max * 100.0f);
     for (int i = 0; i < cycles + 2; i++) {
         if (i == cycles - 2)
-            assert_false(cb_safe_fall_engine.is_done(&sf, &mp.fall));
-        s.gyro[2] = i % 20 == 0 ? 0.5f : 0.1f; /* a spike above rest_rate every 0.2 s */
-        cb_safe_fall_engine.step(&sf, &mp.fall, &in, &out);
+            assert_false(cb_safe_fall_engine.is_done(&r.sf, &mp.fall));
+        r.s.gyro[2] = i % 20 == 0 ? 0.5f : 0.1f; /* a spike above rest_rate every 0.2 s */
+        safe_fall_step(&r);
     }
-    assert_true(cb_safe_fall_engine.is_done(&sf, &mp.fall));
+    assert_true(cb_safe_fall_engine.is_done(&r.sf, &mp.fall));
 }
 
 /* A forward pitch rate of 1 rad/s, fully filtered: ankles +k_ankle_pitch, hips +k_hip_pitch. */

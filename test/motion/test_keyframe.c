@@ -126,6 +126,17 @@ static void test_missing_file_is_an_error(void **state)
     assert_non_null(strstr(err.message, "cannot open"));
 }
 
+/* motion's player started from all joints at 0, 0.1 s steps. */
+static void start_player(struct cb_keyframe_player *k, struct cb_sensors *s, struct cb_engine_input *in)
+{
+    float start[CB_JOINT_COUNT] = {0};
+    memset(s, 0, sizeof *s);
+    memset(in, 0, sizeof *in);
+    in->sensors = s;
+    in->dt = 0.1f;
+    cb_keyframe_engine.init(k, &motion, start);
+}
+
 /* Half-way through a frame the smooth blend is at 0.5; after it, the frame's pose holds. */
 static void test_player_interpolates_and_finishes(void **state)
 {
@@ -134,12 +145,10 @@ static void test_player_interpolates_and_finishes(void **state)
     snprintf(text, sizeof text, "cerberus-pose 1\nframe 1.0 %s\n", STAND);
     assert_int_equal(parse(text, NULL), 0);
     struct cb_keyframe_player k;
-    float start[CB_JOINT_COUNT] = {0};
     struct cb_sensors s;
-    struct cb_engine_input in = {NULL, 0, &s, 0.1f};
+    struct cb_engine_input in;
     struct cb_engine_output out;
-    memset(&s, 0, sizeof s);
-    cb_keyframe_engine.init(&k, &motion, start);
+    start_player(&k, &s, &in);
     for (int i = 0; i < 5; i++)
         cb_keyframe_engine.step(&k, &motion, &in, &out);
     assert_near(out.position[CB_L_KNEE_PITCH], 0.5 * 52 * CB_PI / 180, 1e-5);
@@ -204,12 +213,10 @@ static void test_mirrored_player_plays_the_other_side(void **state)
     motion.frames[0].angle[CB_L_HIP_ROLL] = 0.2f;
     motion.frames[0].stiffness[CB_L_HIP_ROLL] = 0.5f;
     struct cb_keyframe_player k;
-    float start[CB_JOINT_COUNT] = {0};
     struct cb_sensors s;
-    struct cb_engine_input in = {NULL, 0, &s, 0.1f};
+    struct cb_engine_input in;
     struct cb_engine_output out;
-    memset(&s, 0, sizeof s);
-    cb_keyframe_engine.init(&k, &motion, start);
+    start_player(&k, &s, &in);
     k.mirror = 1;
     cb_keyframe_engine.step(&k, &motion, &in, &out);
     assert_true(cb_keyframe_engine.is_done(&k, &motion));

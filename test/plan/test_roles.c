@@ -20,15 +20,21 @@ static void test_factory_builds_the_attacker_chain_of_the_config(void **state)
  * (-3, 0). The ball 0.8 m ahead at (-0.7, 0) is within near_ball (1 m) with
  * the defender behind it: it lines up to play it (align_to_goal); the ball
  * at (1.0, 0), 2.5 m away, leaves it blocking. */
+/* The factory's default defender, with a fresh plan. */
+static void default_defender(const struct cb_plan_params *p, struct cb_plan_role *r, struct cb_plan *pl)
+{
+    assert_int_equal(cb_roles_make(p, CB_PLAN_ROLE_DEFENDER, r), 0);
+    cb_plan_init(pl, p);
+}
+
 static void test_default_defender_plays_a_ball_that_comes_to_it(void **state)
 {
     (void)state;
     struct cb_plan_params p = fixture_params();
     struct cb_plan_role r;
-    assert_int_equal(cb_roles_make(&p, CB_PLAN_ROLE_DEFENDER, &r), 0);
     struct cb_plan pl;
-    cb_plan_init(&pl, &p);
     struct cb_motion_request out;
+    default_defender(&p, &r, &pl);
     struct cb_plan_view near = fixture_view(3, cb_pose2d_make(-1.5f, 0, 0), cb_vec2_make(-0.7f, 0));
     near.ball_age_s = 1.0f; /* not fresh enough to push straight away */
     assert_int_equal(cb_actions_run_chain(r.chain, r.n_chain, &p, &near, &pl, &out), CB_ACTION_ALIGN_TO_GOAL);
@@ -43,10 +49,9 @@ static void test_default_defender_clears_its_penalty_area(void **state)
     (void)state;
     struct cb_plan_params p = fixture_params();
     struct cb_plan_role r;
-    assert_int_equal(cb_roles_make(&p, CB_PLAN_ROLE_DEFENDER, &r), 0);
     struct cb_plan pl;
-    cb_plan_init(&pl, &p);
     struct cb_motion_request out;
+    default_defender(&p, &r, &pl);
     struct cb_plan_view v = fixture_view(3, cb_pose2d_make(-2.0f, 1.0f, 0), cb_vec2_make(-2.7f, 0.2f));
     assert_int_equal(cb_actions_run_chain(r.chain, r.n_chain, &p, &v, &pl, &out), CB_ACTION_CLEAR_BALL);
 }
