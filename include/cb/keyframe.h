@@ -47,7 +47,7 @@ struct cb_keyframe_player {
     int frame;                  /* index of the frame being approached */
     float t;                    /* s into it */
     int done;
-    int mirror;                 /* 1: the frames played mirrored left for right; set after init */
+    int mirror;                 /* 1: the frames played mirrored left for right; init clears it, set it after */
 };
 
 /* Parses NUL-terminated pose text; name stands for the file in errors.

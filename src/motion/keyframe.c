@@ -223,6 +223,7 @@ static void kf_init(void *state, const void *params, const float current[CB_JOIN
     k->frame = 0;
     k->t = 0.0f;
     k->done = m->n_frames == 0;
+    k->mirror = 0;
 }
 
 static void kf_step(void *state, const void *params, const struct cb_engine_input *in, struct cb_engine_output *out)
