@@ -97,7 +97,7 @@ struct cb_plan_params {
     float block_min_dist;  /* m: ... but at least this far from the ball (outside the camera's blind ring) */
     float watch_s;         /* s: a ball lost this recently is still blocked (watched) where it was last known */
     float own_half_margin; /* m: the defender returns when beyond this into the opponent half */
-    float end_line_margin; /* m: a push's approach pose stays this far inside the own end line; a ball nearer is pushed out to the side */
+    float line_margin;     /* m: a push's approach pose stays this far inside the own end line and the side lines (else the push turns) */
     float search_turn;     /* -1..1: turn command while searching */
     float blind_dist;      /* m: a ball lost closer than this is in the blind ring round the feet: walk out to see it */
     float back_off_s;      /* s after losing such a ball that the robot walks out (forward facing the opponent half, else back); also per search_period */

@@ -106,10 +106,13 @@ int cb_actions_run_chain(const int *chain, int n, const struct cb_plan_params *p
  * on the line is approached from the field). */
 struct cb_pose2d cb_actions_approach_pose(const struct cb_plan_params *p, struct cb_vec2 ball, struct cb_vec2 target);
 /* Where a push sends a ball at ball (field frame): towards goal_opp, unless
- * its approach pose would be nearer the own end line than end_line_margin
+ * its approach pose would be nearer the own end line than line_margin
  * (behind the ball is the own goal, where no robot gets): then a point as
  * far forward as that margin allows, out to the ball's side of the field
- * (at worst straight to the side). */
+ * (at worst straight to the side); and unless the pose would be nearer a
+ * side line than line_margin (a robot lining up there, or falling, leaves
+ * the field) with the ball farther than shoot_range from goal_opp: then
+ * along that line, as far towards the goal as the margin allows. */
 struct cb_vec2 cb_actions_push_target(const struct cb_plan_params *p, struct cb_vec2 ball, struct cb_vec2 goal_opp);
 /* Whether the ball at ball_rel (robot frame) is in front of a foot, close
  * enough to kick or push; *leg gets the cb_foot on the ball's side. */

@@ -64,14 +64,31 @@ struct cb_pose2d cb_actions_approach_pose(const struct cb_plan_params *p, struct
 
 struct cb_vec2 cb_actions_push_target(const struct cb_plan_params *p, struct cb_vec2 ball, struct cb_vec2 goal_opp)
 {
-    float d = p->market.approach_dist;
-    float room = ball.x + 0.5f * cb_field_2008.length - p->end_line_margin; /* m the approach pose may lie behind the ball */
+    const struct cb_field *f = &cb_field_2008;
+    float d = p->market.approach_dist, m = p->line_margin;
     struct cb_vec2 u = cb_vec2_sub(goal_opp, ball);
     float n = cb_vec2_norm(u);
-    if (d <= 0.0f || n < 1e-6f || d * u.x / n <= room)
+    if (d <= 0.0f || n < 1e-6f)
         return goal_opp;
-    float c = clampf(room / d, 0.0f, 1.0f), s = ball.y >= 0.0f ? 1.0f : -1.0f;
-    return cb_vec2_add(ball, cb_vec2_make(n * c, s * n * sqrtf(1.0f - c * c)));
+    /* The push's direction (c, s); the approach pose is d behind the ball on it. */
+    float c = u.x / n, s = u.y / n, moved = 0.0f;
+    float room_x = ball.x + 0.5f * f->length - m; /* m the pose may lie behind the ball in x */
+    if (d * c > room_x) {
+        c = clampf(room_x / d, 0.0f, 1.0f);
+        s = (ball.y >= 0.0f ? 1.0f : -1.0f) * sqrtf(1.0f - c * c);
+        moved = 1.0f;
+    }
+    /* Beside a side line: along it (as far towards the goal as the margin
+     * allows), but within shoot_range of the goal still at it: along the
+     * line there the ball would go out over the end line. */
+    float hy = 0.5f * f->width - m;
+    if ((ball.y - d * s > hy || ball.y - d * s < -hy) && n > p->shoot_range) {
+        float bound = ball.y - d * s > hy ? ball.y - hy : ball.y + hy;
+        s = clampf(bound / d, -1.0f, 1.0f);
+        c = sqrtf(1.0f - s * s);
+        moved = 1.0f;
+    }
+    return moved > 0.0f ? cb_vec2_add(ball, cb_vec2_make(n * c, n * s)) : goal_opp;
 }
 
 static struct cb_vec2 push_to(const struct cb_plan_params *p, const struct cb_plan_view *v)

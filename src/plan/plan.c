@@ -59,7 +59,7 @@ static const struct cb_param_desc plan_params[] = {
     CB_PARAM_F(struct cb_plan_params, "actions", "block_min_dist", block_min_dist, 0.0, 5.0),
     CB_PARAM_F(struct cb_plan_params, "actions", "watch_s", watch_s, 0.0, 120.0),
     CB_PARAM_F(struct cb_plan_params, "actions", "own_half_margin", own_half_margin, -3.0, 3.0),
-    CB_PARAM_F(struct cb_plan_params, "actions", "end_line_margin", end_line_margin, -1.0, 1.0),
+    CB_PARAM_F(struct cb_plan_params, "actions", "line_margin", line_margin, -1.0, 1.0),
     CB_PARAM_F(struct cb_plan_params, "actions", "search_turn", search_turn, 0.0, 1.0),
     CB_PARAM_F(struct cb_plan_params, "actions", "blind_dist", blind_dist, 0.0, 2.0),
     CB_PARAM_F(struct cb_plan_params, "actions", "back_off_s", back_off_s, 0.0, 30.0),
@@ -121,7 +121,7 @@ void cb_plan_default_params(struct cb_plan_params *p)
     p->block_min_dist = 0.8f;
     p->watch_s = 10.0f;
     p->own_half_margin = 0.3f;
-    p->end_line_margin = 0.2f;
+    p->line_margin = 0.2f;
     p->search_turn = 0.6f;
     p->blind_dist = 0.5f;
     p->back_off_s = 2.0f;

@@ -33,13 +33,13 @@ static void test_push_in_the_field_goes_at_the_goal(void **state)
 
 /* Ball (-2.7, 0.3) by the own end line (-3): lining up 0.6 m behind it on
  * the way to the goal would be at x = -3.3, in the own goal. With
- * end_line_margin 0.2 the approach pose may lie 0.1 m behind the ball:
+ * line_margin 0.2 the approach pose may lie 0.1 m behind the ball:
  * cos = 0.1 / 0.6, out to the ball's (+y) side, the pose at x = -2.8. */
 static void test_push_by_the_own_end_line_goes_out_to_the_side(void **state)
 {
     (void)state;
     struct cb_plan_params p = fixture_params();
-    p.end_line_margin = 0.2f;
+    p.line_margin = 0.2f;
     struct cb_vec2 ball = cb_vec2_make(-2.7f, 0.3f), goal = cb_vec2_make(3, 0);
     struct cb_vec2 t = cb_actions_push_target(&p, ball, goal);
     float h = cb_vec2_angle(cb_vec2_sub(t, ball));
@@ -58,6 +58,37 @@ static void test_push_from_the_own_end_line_goes_straight_to_the_side(void **sta
     struct cb_vec2 t = cb_actions_push_target(&p, ball, cb_vec2_make(3, 0));
     assert_near(t.x, ball.x, 1e-5);
     assert_true(t.y < ball.y - 1.0f);
+}
+
+/* Ball (1.5, 1.67) by the side line (y = 2), 2.24 m from the goal (3, 0):
+ * lining up on the way to the goal puts the pose at y = 2.12, off the
+ * field. With line_margin 0.2 the pose may lie 0.13 m outwards of the
+ * ball: sin = -0.13 / 0.6, the push along the line towards the goal end,
+ * the pose at y = 1.8. */
+static void test_push_by_a_side_line_goes_along_it(void **state)
+{
+    (void)state;
+    struct cb_plan_params p = fixture_params();
+    p.line_margin = 0.2f;
+    p.shoot_range = 2.0f;
+    struct cb_vec2 ball = cb_vec2_make(1.5f, 1.67f);
+    struct cb_vec2 t = cb_actions_push_target(&p, ball, cb_vec2_make(3, 0));
+    float h = cb_vec2_angle(cb_vec2_sub(t, ball));
+    assert_near(sinf(h), -0.13 / 0.6, 1e-4);
+    assert_true(cosf(h) > 0.9f);
+    struct cb_pose2d a = cb_actions_approach_pose(&p, ball, t);
+    assert_near(a.y, 1.8, 1e-4);
+}
+
+/* The same by the corner, 1.87 m from the goal (within shoot_range): at the goal. */
+static void test_push_by_a_side_line_near_the_goal_goes_at_it(void **state)
+{
+    (void)state;
+    struct cb_plan_params p = fixture_params();
+    p.shoot_range = 2.0f;
+    struct cb_vec2 t = cb_actions_push_target(&p, cb_vec2_make(2.5f, 1.8f), cb_vec2_make(3, 0));
+    assert_near(t.x, 3.0, 1e-6);
+    assert_near(t.y, 0.0, 1e-6);
 }
 
 static void test_approach_pose_stays_on_the_field(void **state)
@@ -449,6 +480,8 @@ int main(void)
         cmocka_unit_test(test_push_in_the_field_goes_at_the_goal),
         cmocka_unit_test(test_push_by_the_own_end_line_goes_out_to_the_side),
         cmocka_unit_test(test_push_from_the_own_end_line_goes_straight_to_the_side),
+        cmocka_unit_test(test_push_by_a_side_line_goes_along_it),
+        cmocka_unit_test(test_push_by_a_side_line_near_the_goal_goes_at_it),
         cmocka_unit_test(test_ball_at_foot_and_the_leg_on_its_side),
         cmocka_unit_test(test_shoot_applies_at_the_ball_facing_the_goal_in_range),
         cmocka_unit_test(test_shoot_does_not_apply_out_of_range_or_facing_away),
