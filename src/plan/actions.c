@@ -71,12 +71,13 @@ struct cb_vec2 cb_actions_push_target(const struct cb_plan_params *p, struct cb_
     if (d <= 0.0f || n < 1e-6f)
         return goal_opp;
     /* The push's direction (c, s); the approach pose is d behind the ball on it. */
-    float c = u.x / n, s = u.y / n, moved = 0.0f;
+    float c = u.x / n, s = u.y / n;
+    int turned = 0;
     float room_x = ball.x + 0.5f * f->length - m; /* m the pose may lie behind the ball in x */
     if (d * c > room_x) {
         c = clampf(room_x / d, 0.0f, 1.0f);
         s = (ball.y >= 0.0f ? 1.0f : -1.0f) * sqrtf(1.0f - c * c);
-        moved = 1.0f;
+        turned = 1;
     }
     /* Beside a side line: along it (as far towards the goal as the margin
      * allows), but within shoot_range of the goal still at it: along the
@@ -86,9 +87,9 @@ struct cb_vec2 cb_actions_push_target(const struct cb_plan_params *p, struct cb_
         float bound = ball.y - d * s > hy ? ball.y - hy : ball.y + hy;
         s = clampf(bound / d, -1.0f, 1.0f);
         c = sqrtf(1.0f - s * s);
-        moved = 1.0f;
+        turned = 1;
     }
-    return moved > 0.0f ? cb_vec2_add(ball, cb_vec2_make(n * c, n * s)) : goal_opp;
+    return turned ? cb_vec2_add(ball, cb_vec2_make(n * c, n * s)) : goal_opp;
 }
 
 static struct cb_vec2 push_to(const struct cb_plan_params *p, const struct cb_plan_view *v)
