@@ -269,8 +269,9 @@ static void act_go_to_ball(const struct cb_plan_params *p, const struct cb_plan_
                            struct cb_motion_request *out)
 {
     (void)pl;
-    struct cb_pose2d target = cb_actions_approach_pose(p, v->ball, push_to(p, v));
-    struct cb_vec2 to_goal = cb_vec2_sub(push_to(p, v), v->ball), from_ball = cb_vec2_sub(me_xy(v), v->ball);
+    struct cb_vec2 aim = push_to(p, v);
+    struct cb_pose2d target = cb_actions_approach_pose(p, v->ball, aim);
+    struct cb_vec2 to_goal = cb_vec2_sub(aim, v->ball), from_ball = cb_vec2_sub(me_xy(v), v->ball);
     /* On the goal side of the ball the straight way pushes it home: first to
      * a point beside the ball, on the robot's side of the ball-goal line, as
      * far from it as the approach point (where the camera still sees it). */
