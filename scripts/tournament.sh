@@ -5,7 +5,7 @@
 # JSON lines aggregated into the same figures.
 #   scripts/tournament.sh [--games G] [--seed S] [--half-minutes M] [--robots N]
 #                         [--home market|chaser] [--away market|chaser] [--loss P] [--ready-seconds S]
-#                         [--jobs N] [--sshlogin LOGINS] [--out FILE]
+#                         [--away-config DIR] [--jobs N] [--sshlogin LOGINS] [--out FILE]
 # Remote hosts need the same checkout at the same path (parallel runs the
 # command there with --workdir .). Prints "game:" lines and one
 # "result: scenario=tournament games=... win_rate=... draw_rate=...
@@ -13,7 +13,7 @@
 set -u
 O=${O:-build}
 SIM="$O/bin/cerberus-sim"
-games=10 seed=1000 half=10 robots=2 home=market away=chaser loss=0 jobs=1 ssh="" out="" ready=20
+games=10 seed=1000 half=10 robots=2 home=market away=chaser loss=0 jobs=1 ssh="" out="" ready=20 away_cfg=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --games) games=$2; shift 2 ;;
@@ -24,6 +24,7 @@ while [ $# -gt 0 ]; do
     --away) away=$2; shift 2 ;;
     --loss) loss=$2; shift 2 ;;
     --ready-seconds) ready=$2; shift 2 ;;
+    --away-config) away_cfg=(--away-config "$2"); shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
     --sshlogin) ssh=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
@@ -39,7 +40,7 @@ remote=()
 [ -n "$ssh" ] && remote=(--sshlogin "$ssh" --workdir .)
 # One JSON line per game; a game that fails prints {"seed":S,"failed":1}.
 seq "$seed" $((seed + games - 1)) | parallel --will-cite -j "$jobs" "${remote[@]}" \
-  "$SIM --scenario match --seed {} --half-minutes $half --robots $robots --home $home --away $away --loss $loss --ready-seconds $ready --json --quiet || echo '{\"seed\":{},\"failed\":1}'" \
+  "$SIM --scenario match --seed {} --half-minutes $half --robots $robots --home $home --away $away --loss $loss --ready-seconds $ready ${away_cfg[*]} --json --quiet || echo '{\"seed\":{},\"failed\":1}'" \
   > "$results"
 awk -v loss="$loss" -v home="$home" -v away="$away" -v half="$half" '
   function val(key,   m) { if (match($0, "\"" key "\":[-0-9.]+")) return substr($0, RSTART + length(key) + 3, RLENGTH - length(key) - 3); return "" }

@@ -140,8 +140,24 @@ static int setup(struct match *m, const struct sim_match_args *a, char *err, siz
         snprintf(err, n, "out of memory");
         return -1;
     }
+    struct cb_player_config *away = malloc(sizeof *away);
+    if (!away) {
+        free(c);
+        snprintf(err, n, "out of memory");
+        return -1;
+    }
+    *away = m->config;
+    if (a->away_config_dir) {
+        cb_player_default_config(away);
+        if (cb_player_load_config(a->away_config_dir, away, &cerr) != 0) {
+            snprintf(err, n, "away team: %s", cb_config_error_format(&cerr, msg, sizeof msg));
+            free(away);
+            free(c);
+            return -1;
+        }
+    }
     for (int r = 0; r < robots; r++) {
-        *c = m->config;
+        *c = m->team[r] ? *away : m->config;
         c->player.team_number = m->team[r] ? away_number : home_number;
         c->player.player_number = m->number[r];
         c->player.team_color = m->ref.colour[m->team[r]] == CB_GC_TEAM_BLUE ? CB_TEAM_BLUE : CB_TEAM_RED;
@@ -158,6 +174,7 @@ static int setup(struct match *m, const struct sim_match_args *a, char *err, siz
         sim_robot_place(&m->world, r, pose[0], pose[1], pose[2], c->motion.stand_pose, 0.0);
         truth_in_team_frame(m, r, m->stuck_from[r]);
     }
+    free(away);
     free(c);
     struct render_realism real;
     render_realism_default(&real);

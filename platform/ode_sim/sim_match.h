@@ -31,6 +31,7 @@ struct sim_match_args {
     double ready_s;            /* > 0: READY's limit instead of the referee's 20 s (short test matches) */
     const char *log;           /* LCM log (telemetry, truth, CB_MATCH) or NULL */
     const char *config_dir;
+    const char *away_config_dir; /* the away team's player config directory; NULL: config_dir */
     const char *body_file;
 };
 

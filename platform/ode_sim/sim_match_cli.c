@@ -34,6 +34,8 @@ static void usage(FILE *f)
             "  --json             one JSON line instead of the result lines (match)\n"
             "  --games G, --jobs N  tournament: games, processes at once (default 1)\n"
             "  --config DIR, --body FILE, --quiet, --help\n"
+            "  --away-config DIR  the away team's player config (default: --config's; e.g. a plan.ini\n"
+            "                     variant played against the shipped one)\n"
             "match prints: result: scenario=match ... score=H-A goals_home goals_away falls loc_err_med msgs_sent crashes ...\n"
             "              and one robot: line per robot.\n"
             "tournament prints a game: line per game and result: scenario=tournament games win_rate draw_rate\n"
@@ -140,6 +142,8 @@ int sim_match_cli_main(int argc, char **argv)
             bad = num(val, 1, 64, &d) || d != (int)d || (jobs = (int)d, 0);
         else if (strcmp(name, "--config") == 0)
             a.config_dir = val;
+        else if (strcmp(name, "--away-config") == 0)
+            a.away_config_dir = val;
         else if (strcmp(name, "--body") == 0)
             a.body_file = val;
         else {
@@ -161,7 +165,8 @@ int sim_match_cli_main(int argc, char **argv)
         }
         self[n] = '\0';
         struct sim_tournament_args t = {self, games ? games : 10, seed_given ? a.seed : 1000, a.half_s / 60.0,
-                                        a.per_team, a.home, a.away, a.loss, a.ready_s, jobs, a.config_dir, a.body_file};
+                                        a.per_team, a.home, a.away, a.loss, a.ready_s, jobs, a.config_dir, a.body_file,
+                                        a.away_config_dir};
         struct sim_tournament_result r;
         if (sim_tournament_run(&t, &r, stdout, err, sizeof err) != 0) {
             fprintf(stderr, "cerberus-sim: %s\n", err);
@@ -169,11 +174,11 @@ int sim_match_cli_main(int argc, char **argv)
         }
         printf("result: scenario=tournament games=%d home=%s away=%s half_minutes=%g robots=%d seed=%llu win_rate=%.3f "
                "draw_rate=%.3f loss_rate=%.3f goal_diff_mean=%.3f goal_diff_se=%.3f loss=%.2f crashes=%d stuck=%d "
-               "ball_lost=%d falls=%d removals=%d\n",
+               "ball_lost=%d falls=%d removals=%d away_config=%s\n",
                r.games, a.home == CB_PLAN_CHASER ? "chaser" : "market", a.away == CB_PLAN_CHASER ? "chaser" : "market",
                t.half_minutes, t.per_team, (unsigned long long)t.seed, r.win_rate, r.draw_rate,
                r.games ? (double)r.losses / r.games : 0.0, r.goal_diff_mean, r.goal_diff_se, a.loss, r.crashes,
-               r.stuck, r.ball_lost, r.falls, r.removals);
+               r.stuck, r.ball_lost, r.falls, r.removals, a.away_config_dir ? a.away_config_dir : a.config_dir);
         return 0;
     }
     struct sim_match_result r;

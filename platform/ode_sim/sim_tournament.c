@@ -48,8 +48,14 @@ static int spawn(const struct sim_tournament_args *a, int game, struct child *c)
         close(p[1]);
         char *argv[] = {(char *)a->self, "--scenario", "match", "--seed", seed, "--half-minutes", half,
                         "--robots", robots, "--home", (char *)behaviour(a->home), "--away",
-                        (char *)behaviour(a->away), "--loss", loss, "--ready-seconds", ready, "--config", (char *)a->config_dir, "--body",
-                        (char *)a->body_file, "--json", "--quiet", NULL};
+                        (char *)behaviour(a->away), "--loss", loss, "--ready-seconds", ready, "--config",
+                        (char *)a->config_dir, "--body",
+                        (char *)a->body_file, "--json", "--quiet", NULL, NULL, NULL};
+        if (a->away_config_dir) {
+            int k = (int)(sizeof argv / sizeof argv[0]) - 3;
+            argv[k] = "--away-config";
+            argv[k + 1] = (char *)a->away_config_dir;
+        }
         execv(a->self, argv);
         _exit(127);
     }

@@ -21,6 +21,7 @@ struct sim_tournament_args {
     double ready_s;            /* > 0: READY's limit (short test games) */
     int jobs;                  /* processes at once */
     const char *config_dir, *body_file;
+    const char *away_config_dir; /* NULL: config_dir */
 };
 
 struct sim_tournament_result {

@@ -64,6 +64,15 @@ if command -v parallel >/dev/null; then
     check "parallel runner agrees on $k" $?
   done
 fi
+rm -rf "$O/tmp/away_config" && cp -r config "$O/tmp/away_config"
+same=$("$SIM" --scenario match $short --seed 7 --json --quiet --away-config "$O/tmp/away_config")
+jstrip() { sed -E 's/"(wall_s|cpu_s|rtf|cpu_rtf)":[0-9.]+//g'; }
+[ "$(echo "$same" | jstrip)" = "$(echo "$json" | jstrip)" ]; check "an away config equal to the home one gives the same match" $?
+"$SIM" --scenario match $short --away-config "$O/tmp/no_such_dir" --quiet >/dev/null 2>"$O/tmp/match_err.txt"; rc=$?
+[ $rc = 1 ] && grep -q "away team: .*no_such_dir" "$O/tmp/match_err.txt"; check "a missing away config is an error naming it" $?
+ta=$("$SIM" --scenario tournament --games 1 --half-minutes 0.05 --ready-seconds 2 --seed 11 --away-config "$O/tmp/away_config" | grep '^result: ')
+echo "$ta" | grep -q " away_config=$O/tmp/away_config"; check "the tournament names the away config" $?
+rm -rf "$O/tmp/away_config"
 for args in "--robots 9" "--home nobody" "--loss 2" "--half-minutes 0" "--bogus 1" "--games 0"; do
   "$SIM" --scenario match $args >/dev/null 2>"$O/tmp/match_err.txt"; rc=$?
   [ $rc = 2 ] && grep -q "cerberus-sim:" "$O/tmp/match_err.txt"; check "bad match args '$args' exit 2" $?
