@@ -324,14 +324,19 @@ static void trace_falls(struct match *m)
                     (double)w->now * 1e-6, r, cb_action_names[pl->plan.action], pl->exchange.request.type,
                     pl->exchange.request.walk.vx, pl->exchange.request.walk.vy, pl->exchange.request.walk.vturn,
                     hypot(b[0] - t[0], b[1] - t[1]));
-            double best = 99;
+            double best = 99, bearing = 0;
+            int nearest = -1;
             for (int k = 0; k < w->n_robots; k++) {
                 double u[3];
                 sim_robot_torso_pose(w, k, u);
-                if (k != r && hypot(u[0] - t[0], u[1] - t[1]) < best)
+                if (k != r && hypot(u[0] - t[0], u[1] - t[1]) < best) {
                     best = hypot(u[0] - t[0], u[1] - t[1]);
+                    bearing = cb_angle_normalize((float)(atan2(u[1] - t[1], u[0] - t[0]) - t[2]));
+                    nearest = k;
+                }
             }
-            fprintf(stderr, "%.2f\n", best);
+            fprintf(stderr, "%.2f r%d bearing=%.0f %s\n", best, nearest, bearing * 180.0 / M_PI,
+                    nearest >= 0 && w->robots[nearest].fallen ? "lying" : "up");
         }
         m->was_fallen[r] = w->robots[r].fallen;
         const struct sim_referee_robot *rr = &m->ref.robots[r];

@@ -11,6 +11,7 @@ void sim_play_stats_init(struct sim_play_stats *s)
     s->touch_range = 0.35;
     s->touch_dv = 0.15;
     s->touch_window_s = 2.0;
+    s->kick_window_s = 6.0;
     s->lost_dist = 0.5;
     s->still_speed = 0.02;
     s->blind_dist = 0.5;
@@ -79,9 +80,27 @@ void sim_play_stats_step(struct sim_play_stats *s, const struct sim_world *w, co
     int playing = ref->state == CB_GC_PLAYING;
     for (int r = 0; r < w->n_robots; r++) {
         struct sim_play_robot *o = &s->robot[r];
-        if (kick[r] && !o->was_kick)
+        double sign = attack_sign(ref, team[r]);
+        if (kick[r] && !o->was_kick) {
             o->kicks++;
+            if (playing && o->kick_left_s <= 0.0) {
+                o->kick_from = o->kick_last = sign * ball[0];
+                o->kick_left_s = s->kick_window_s;
+            }
+        }
         o->was_kick = kick[r];
+        if (o->kick_left_s > 0.0) {
+            o->kick_left_s -= dt;
+            if (!playing) {
+                /* A goal or the half's end: the ball was replaced; the
+                 * gain is where it last was in play. */
+                o->kick_m += o->kick_last - o->kick_from;
+                o->kick_left_s = 0.0;
+            } else if (o->kick_left_s <= 0.0) {
+                o->kick_m += sign * ball[0] - o->kick_from;
+            }
+            o->kick_last = sign * ball[0];
+        }
         if (!playing)
             continue;
         if (ref->robots[r].penalty) {
@@ -133,9 +152,9 @@ void sim_play_stats_print(FILE *f, const struct sim_play_stats *s, int n_robots,
     for (int r = 0; r < n_robots; r++) {
         const struct sim_play_robot *o = &s->robot[r];
         fprintf(f,
-                "play_robot: team=%s number=%d reaches=%d touches=%d touches_fwd=%d push_m=%.1f kicks=%d near_s=%.0f "
+                "play_robot: team=%s number=%d reaches=%d touches=%d touches_fwd=%d push_m=%.1f kicks=%d kick_m=%.1f near_s=%.0f "
                 "search_near_s=%.0f fallen_s=%.0f removed_s=%.0f lost_s=%.0f play_s=%.0f\n",
-                team[r] ? "away" : "home", number[r], o->reaches, o->touches, o->touches_fwd, o->push_m, o->kicks,
+                team[r] ? "away" : "home", number[r], o->reaches, o->touches, o->touches_fwd, o->push_m, o->kicks, o->kick_m,
                 o->near_s, o->search_near_s, o->fallen_s, o->removed_s, o->lost_s, o->play_s);
     }
     for (int r = 0; r < n_robots; r++) {

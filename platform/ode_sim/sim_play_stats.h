@@ -7,7 +7,9 @@
  *   touch_range), touches_fwd (the ball then moves within 60 deg of the
  *   goal the robot attacks), push_m (the ball's gain towards that goal over
  *   the touch_window_s after its touches), kick requests (new
- *   CB_MOTION_KICK), and the seconds spent fallen, removed (penalized),
+ *   CB_MOTION_KICK) and kick_m (the ball's gain towards that goal over the
+ *   kick_window_s after each: the kick motion's lead-in, the swing and the
+ *   roll), and the seconds spent fallen, removed (penalized),
  *   lost (localization error above lost_dist while in play), near the
  *   ball (within reach_dist) and searching for a ball within blind_dist
  *   (the ring round the feet the camera cannot see);
@@ -29,6 +31,9 @@
 struct sim_play_robot {
     int reaches, touches, touches_fwd, kicks;
     double push_m;                  /* m the ball gained towards the attacked goal after its touches */
+    double kick_m;                  /* m the ball gained towards the attacked goal after its kick requests */
+    double kick_from, kick_last;    /* ball x (attacking +1) at the kick request, and last in play */
+    double kick_left_s;             /* s left to follow the kick */
     double near_s, fallen_s, removed_s, lost_s, play_s; /* s; play_s: in PLAYING, not removed */
     double search_near_s;           /* s searching for the ball with it within blind_dist */
     double action_s[CB_ACTION_NUM]; /* s up and in play that each enum cb_action_id acted */
@@ -40,6 +45,7 @@ struct sim_play_stats {
     double touch_range;             /* m */
     double touch_dv;                /* m/s */
     double touch_window_s;          /* s */
+    double kick_window_s;           /* s */
     double lost_dist;               /* m */
     double still_speed;             /* m/s */
     double blind_dist;              /* m, torso to ball: the camera's blind ring round the feet */
@@ -52,7 +58,7 @@ struct sim_play_stats {
 };
 
 /* Resets s with the default thresholds (reach 0.3 m, touch within 0.35 m
- * and 0.15 m/s, 2 s window, lost beyond 0.5 m, still below 0.02 m/s,
+ * and 0.15 m/s, 2 s window, a kick followed 6 s, lost beyond 0.5 m, still below 0.02 m/s,
  * blind ring 0.5 m). */
 void sim_play_stats_init(struct sim_play_stats *s);
 /* One cycle of dt s: the ball and the robots of w under referee ref; team[r]

@@ -23,7 +23,7 @@ for k in scenario=match score= goals_home= goals_away= falls= loc_err_med= msgs_
 done
 [ "$(echo "$out" | grep -c '^robot: ')" = 4 ]; check "one robot line per robot (2 v 2)" $?
 echo "$out" | grep -q '^play: ball_home_half_s=[0-9]* ball_away_half_s=[0-9]* ball_still_s=[0-9]*$'; check "play line" $?
-[ "$(echo "$out" | grep -c '^play_robot: .* touches=[0-9]* touches_fwd=[0-9]* push_m=.* fallen_s=[0-9]* removed_s=[0-9]* lost_s=[0-9]*')" = 4 ]
+[ "$(echo "$out" | grep -c '^play_robot: .* touches=[0-9]* touches_fwd=[0-9]* push_m=.* kicks=[0-9]* kick_m=[-0-9.]* .* fallen_s=[0-9]* removed_s=[0-9]* lost_s=[0-9]*')" = 4 ]
 check "one play_robot line per robot" $?
 [ "$(echo "$out" | grep -c '^play_actions: team=[a-z]* number=[0-9]* [a-z_]*=[0-9]*')" = 4 ]
 check "one play_actions line per robot" $?
