@@ -528,6 +528,8 @@ static void finish(struct match *m, struct sim_match_result *res)
         o->team = m->team[r];
         o->number = m->number[r];
         o->goals = m->ref.robots[r].goals;
+        o->own_goals = m->ref.robots[r].own_goals;
+        res->own_goals[o->team] += o->own_goals;
         o->falls = w->robots[r].falls;
         o->role_switches = pl->plan.role_switches;
         o->removals = m->ref.robots[r].removals_fallen + m->ref.robots[r].removals_leaving;
@@ -655,10 +657,10 @@ void sim_match_print_json(FILE *f, const struct sim_match_args *a, const struct 
 {
     fprintf(f,
             "{\"seed\":%llu,\"goals_home\":%d,\"goals_away\":%d,\"falls\":%d,\"removals\":%d,\"crashes\":%d,\"stuck\":%d,"
-            "\"ball_lost\":%d,\"loc_err_med\":%.3f,\"msgs_sent\":%llu,\"loss\":%.2f,\"sim_s\":%.1f,\"cpu_s\":%.1f,"
+            "\"own_goals_home\":%d,\"own_goals_away\":%d,\"ball_lost\":%d,\"loc_err_med\":%.3f,\"msgs_sent\":%llu,\"loss\":%.2f,\"sim_s\":%.1f,\"cpu_s\":%.1f,"
             "\"finished\":%d}\n",
             (unsigned long long)a->seed, res->score[0], res->score[1], res->falls, res->removals, res->crashes, res->stuck,
-            res->ball_lost, res->loc_err_med, (unsigned long long)res->msgs_sent, a->loss, res->sim_s, res->cpu_s,
+            res->own_goals[0], res->own_goals[1], res->ball_lost, res->loc_err_med, (unsigned long long)res->msgs_sent, a->loss, res->sim_s, res->cpu_s,
             res->finished);
 }
 
@@ -687,10 +689,10 @@ void sim_match_print(FILE *f, const char *scenario, const struct sim_match_args 
     for (int r = 0; r < res->robots; r++) {
         const struct sim_match_robot *o = &res->robot[r];
         fprintf(f,
-                "robot: team=%s number=%d goals=%d falls=%d loc_err_med=%.3f role_switches=%d msgs_sent=%llu "
+                "robot: team=%s number=%d goals=%d own_goals=%d falls=%d loc_err_med=%.3f role_switches=%d msgs_sent=%llu "
                 "msgs_received=%llu msgs_dropped=%llu removals=%d removals_leaving=%d stuck=%d gc_received=%u gc_ignored=%u "
                 "gc_returns=%u\n",
-                o->team ? "away" : "home", o->number, o->goals, o->falls, o->loc_err_med, o->role_switches,
+                o->team ? "away" : "home", o->number, o->goals, o->own_goals, o->falls, o->loc_err_med, o->role_switches,
                 (unsigned long long)o->msgs_sent, (unsigned long long)o->msgs_received,
                 (unsigned long long)o->msgs_dropped, o->removals, o->removals_leaving, o->stuck, o->gc_received,
                 o->gc_ignored, o->gc_returns);

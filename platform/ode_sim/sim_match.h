@@ -39,6 +39,7 @@ struct sim_match_robot {
     int team;                  /* 0 home, 1 away */
     int number;
     int goals, falls, role_switches, removals, stuck;
+    int own_goals;             /* goals against its team it touched last */
     int removals_leaving;      /* of removals: for leaving the field (the rest: fallen, not getting up) */
     double loc_err_med;        /* m, median |estimate - truth| while in play */
     uint64_t msgs_sent, msgs_received, msgs_dropped;
@@ -50,6 +51,7 @@ struct sim_match_result {
     int robots;
     int score[2];
     int falls, crashes, ball_lost, stuck, outs, removals;
+    int own_goals[2];          /* goals against home / away that a robot of that team touched last */
     double loc_err_med;        /* m, over every robot's samples */
     uint64_t msgs_sent, msgs_dropped;
     double sim_s, wall_s, cpu_s, rtf, cpu_rtf;

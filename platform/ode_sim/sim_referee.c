@@ -161,6 +161,8 @@ static void ball_rules(struct sim_referee *ref, struct sim_world *w)
             ref->goals++;
             if (ref->last_touch >= 0 && ref->robots[ref->last_touch].team == scorer)
                 ref->robots[ref->last_touch].goals++;
+            else if (ref->last_touch >= 0)
+                ref->robots[ref->last_touch].own_goals++;
             kickoff(ref, w, 1 - scorer);
             return;
         }
