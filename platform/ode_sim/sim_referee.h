@@ -58,7 +58,8 @@ struct sim_referee_robot {
     int removals_fallen, removals_leaving;
     double pickup_lying_s, pickup_down_s; /* lying_s, down_s at the last pick-up (which rule took it) */
     int goals;              /* goals it scored (touched last) */
-    int own_goals;          /* goals against its own team it touched last */
+    int own_goals;          /* goals against its own team it touched last (touch: its torso within touch_dist
+                             * of the ball; a ball shot past it, or a get-up's kick, counts too) */
     uint32_t returns;       /* return packets accepted from it */
     double last_return_s;   /* s of sim time, when the last one came */
 };
