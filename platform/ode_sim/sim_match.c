@@ -543,6 +543,8 @@ static void finish(struct match *m, struct sim_match_result *res)
         for (int i = 0; i < ERR_BINS; i++)
             all[i] += m->err_hist[r][i];
         res->falls += o->falls;
+        if (o->team == 0)
+            res->falls_home += o->falls;
         res->stuck += o->stuck;
         res->removals += o->removals;
         res->msgs_sent += o->msgs_sent;
@@ -656,10 +658,10 @@ done:
 void sim_match_print_json(FILE *f, const struct sim_match_args *a, const struct sim_match_result *res)
 {
     fprintf(f,
-            "{\"seed\":%llu,\"goals_home\":%d,\"goals_away\":%d,\"falls\":%d,\"removals\":%d,\"crashes\":%d,\"stuck\":%d,"
+            "{\"seed\":%llu,\"goals_home\":%d,\"goals_away\":%d,\"falls\":%d,\"falls_home\":%d,\"removals\":%d,\"crashes\":%d,\"stuck\":%d,"
             "\"own_goals_home\":%d,\"own_goals_away\":%d,\"ball_lost\":%d,\"loc_err_med\":%.3f,\"msgs_sent\":%llu,\"loss\":%.2f,\"sim_s\":%.1f,\"cpu_s\":%.1f,"
             "\"finished\":%d}\n",
-            (unsigned long long)a->seed, res->score[0], res->score[1], res->falls, res->removals, res->crashes, res->stuck,
+            (unsigned long long)a->seed, res->score[0], res->score[1], res->falls, res->falls_home, res->removals, res->crashes, res->stuck,
             res->own_goals[0], res->own_goals[1], res->ball_lost, res->loc_err_med, (unsigned long long)res->msgs_sent, a->loss, res->sim_s, res->cpu_s,
             res->finished);
 }

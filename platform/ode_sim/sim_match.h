@@ -51,6 +51,7 @@ struct sim_match_result {
     int robots;
     int score[2];
     int falls, crashes, ball_lost, stuck, outs, removals;
+    int falls_home;            /* of falls: the home team's */
     int own_goals[2];          /* goals against home / away that a robot of that team touched last */
     double loc_err_med;        /* m, over every robot's samples */
     uint64_t msgs_sent, msgs_dropped;

@@ -53,7 +53,7 @@ json=$("$SIM" --scenario match $short --seed 7 --json --quiet)
 echo "$json" | grep -q '^{"seed":7,"goals_home":[0-9]*,"goals_away":[0-9]*,.*"crashes":0'; check "json line" $?
 t=$("$SIM" --scenario tournament --games 2 --half-minutes 0.05 --ready-seconds 2 --jobs 2 --seed 11)
 tl=$(echo "$t" | grep '^result: ')
-for k in games=2 win_rate= draw_rate= goal_diff_mean= goal_diff_se= loss=0.00 crashes=0 own_goals_home= own_goals_away=; do
+for k in games=2 win_rate= draw_rate= goal_diff_mean= goal_diff_se= loss=0.00 crashes=0 falls_home= own_goals_home= own_goals_away=; do
   echo "$tl" | grep -q " $k"; check "tournament result has $k" $?
 done
 [ "$(echo "$t" | grep -c '^game: ')" = 2 ]; check "one game line per game" $?
