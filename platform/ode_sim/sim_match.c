@@ -659,10 +659,10 @@ void sim_match_print_json(FILE *f, const struct sim_match_args *a, const struct 
 {
     fprintf(f,
             "{\"seed\":%llu,\"goals_home\":%d,\"goals_away\":%d,\"falls\":%d,\"falls_home\":%d,\"removals\":%d,\"crashes\":%d,\"stuck\":%d,"
-            "\"own_goals_home\":%d,\"own_goals_away\":%d,\"ball_lost\":%d,\"loc_err_med\":%.3f,\"msgs_sent\":%llu,\"loss\":%.2f,\"sim_s\":%.1f,\"cpu_s\":%.1f,"
+            "\"own_goals_home\":%d,\"own_goals_away\":%d,\"mouth_home_s\":%.0f,\"ball_lost\":%d,\"loc_err_med\":%.3f,\"msgs_sent\":%llu,\"loss\":%.2f,\"sim_s\":%.1f,\"cpu_s\":%.1f,"
             "\"finished\":%d}\n",
             (unsigned long long)a->seed, res->score[0], res->score[1], res->falls, res->falls_home, res->removals, res->crashes, res->stuck,
-            res->own_goals[0], res->own_goals[1], res->ball_lost, res->loc_err_med, (unsigned long long)res->msgs_sent, a->loss, res->sim_s, res->cpu_s,
+            res->own_goals[0], res->own_goals[1], res->play.ball_home_mouth_s, res->ball_lost, res->loc_err_med, (unsigned long long)res->msgs_sent, a->loss, res->sim_s, res->cpu_s,
             res->finished);
 }
 

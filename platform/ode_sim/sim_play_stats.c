@@ -15,6 +15,7 @@ void sim_play_stats_init(struct sim_play_stats *s)
     s->lost_dist = 0.5;
     s->still_speed = 0.02;
     s->blind_dist = 0.5;
+    s->mouth_dist = 0.3;
     s->push_robot = -1;
 }
 
@@ -136,6 +137,14 @@ void sim_play_stats_step(struct sim_play_stats *s, const struct sim_world *w, co
             s->ball_away_half_s += dt;
         if (hypot(vel[0], vel[1]) < s->still_speed)
             s->ball_still_s += dt;
+        const struct cb_field *f = &cb_field_2008;
+        if (fabs(ball[0]) > 0.5 * f->length - s->mouth_dist && fabs(ball[1]) < 0.5 * f->goal_width) {
+            /* The goal at ball[0]'s end is the home team's when home attacks the other one. */
+            if (ball[0] * attack_sign(ref, 0) < 0.0)
+                s->ball_home_mouth_s += dt;
+            else
+                s->ball_away_mouth_s += dt;
+        }
         touch(s, w, ref, team, ball, vel);
         follow_push(s, ball, dt);
     } else if (s->push_robot >= 0) {
@@ -147,8 +156,8 @@ void sim_play_stats_step(struct sim_play_stats *s, const struct sim_world *w, co
 
 void sim_play_stats_print(FILE *f, const struct sim_play_stats *s, int n_robots, const int *team, const int *number)
 {
-    fprintf(f, "play: ball_home_half_s=%.0f ball_away_half_s=%.0f ball_still_s=%.0f\n", s->ball_home_half_s,
-            s->ball_away_half_s, s->ball_still_s);
+    fprintf(f, "play: ball_home_half_s=%.0f ball_away_half_s=%.0f ball_still_s=%.0f ball_home_mouth_s=%.0f ball_away_mouth_s=%.0f\n",
+            s->ball_home_half_s, s->ball_away_half_s, s->ball_still_s, s->ball_home_mouth_s, s->ball_away_mouth_s);
     for (int r = 0; r < n_robots; r++) {
         const struct sim_play_robot *o = &s->robot[r];
         fprintf(f,

@@ -16,7 +16,8 @@
  *   the seconds each action of the planner acted (up, in play: where the
  *   time of a robot that is neither fallen nor removed goes);
  *   the ball: seconds in play in each team's half (home = the half the home
- *   team defends) and standing still (slower than still_speed).
+ *   team defends), standing still (slower than still_speed) and in each
+ *   team's goal mouth (within mouth_dist of its goal line, between the posts).
  *
  * One call a cycle; a few hypot()s per robot. */
 #ifndef CB_SIM_PLAY_STATS_H
@@ -51,6 +52,8 @@ struct sim_play_stats {
     double blind_dist;              /* m, torso to ball: the camera's blind ring round the feet */
     struct sim_play_robot robot[CB_MAX_ROBOTS];
     double ball_home_half_s, ball_away_half_s, ball_still_s; /* s in PLAYING */
+    double ball_home_mouth_s, ball_away_mouth_s;             /* s in PLAYING */
+    double mouth_dist;              /* m */
     double last_vel[2];             /* m/s, the ball's velocity a cycle ago */
     int push_robot;                 /* robot whose touch is being followed, -1 none */
     double push_from, push_left_s;  /* ball x (attacking +1) at the touch; s left to follow */
@@ -59,7 +62,7 @@ struct sim_play_stats {
 
 /* Resets s with the default thresholds (reach 0.3 m, touch within 0.35 m
  * and 0.15 m/s, 2 s window, a kick followed 6 s, lost beyond 0.5 m, still below 0.02 m/s,
- * blind ring 0.5 m). */
+ * blind ring 0.5 m, goal mouth 0.3 m). */
 void sim_play_stats_init(struct sim_play_stats *s);
 /* One cycle of dt s: the ball and the robots of w under referee ref; team[r]
  * is robot r's team (0 home), loc_err[r] its localization error now (m, <0

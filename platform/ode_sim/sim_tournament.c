@@ -93,13 +93,14 @@ static void collect(struct child *c, int status, struct sim_tournament_result *r
     }
     c->out[c->len] = '\0';
     close(c->fd);
-    int home = 0, away = 0, crashes = 0, stuck = 0, lost = 0, falls = 0, removals = 0, own_home = 0, own_away = 0, falls_home = 0;
+    int home = 0, away = 0, crashes = 0, stuck = 0, lost = 0, falls = 0, removals = 0, own_home = 0, own_away = 0, falls_home = 0, mouth = 0;
     int ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && json_int(c->out, "goals_home", &home) == 0 &&
              json_int(c->out, "goals_away", &away) == 0 && json_int(c->out, "crashes", &crashes) == 0;
     json_int(c->out, "stuck", &stuck);
     json_int(c->out, "ball_lost", &lost);
     json_int(c->out, "falls", &falls);
     json_int(c->out, "falls_home", &falls_home);
+    json_int(c->out, "mouth_home_s", &mouth);
     json_int(c->out, "removals", &removals);
     json_int(c->out, "own_goals_home", &own_home);
     json_int(c->out, "own_goals_away", &own_away);
@@ -114,6 +115,7 @@ static void collect(struct child *c, int status, struct sim_tournament_result *r
     res->ball_lost += lost;
     res->falls += falls;
     res->falls_home += falls_home;
+    res->mouth_home_s += mouth;
     res->removals += removals;
     res->own_goals_home += own_home;
     res->own_goals_away += own_away;

@@ -29,6 +29,7 @@ struct sim_tournament_result {
     int crashes;               /* games whose process failed or reported a crash */
     int stuck, ball_lost, falls, removals; /* removals: robots the referee took off (fallen, leaving) */
     int falls_home;            /* of falls: the home team's */
+    int mouth_home_s;          /* s the ball lay in the home goal's mouth (sim_play_stats.h) */
     int own_goals_home, own_goals_away; /* goals against the team that one of its robots touched last */
     double goal_diff_mean, goal_diff_se;
     double win_rate, draw_rate;

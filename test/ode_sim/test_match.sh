@@ -22,7 +22,7 @@ for k in scenario=match score= goals_home= goals_away= falls= loc_err_med= msgs_
   echo "$line" | grep -q " $k"; check "match result has $k" $?
 done
 [ "$(echo "$out" | grep -c '^robot: ')" = 4 ]; check "one robot line per robot (2 v 2)" $?
-echo "$out" | grep -q '^play: ball_home_half_s=[0-9]* ball_away_half_s=[0-9]* ball_still_s=[0-9]*$'; check "play line" $?
+echo "$out" | grep -q '^play: ball_home_half_s=[0-9]* ball_away_half_s=[0-9]* ball_still_s=[0-9]* ball_home_mouth_s=[0-9]* ball_away_mouth_s=[0-9]*$'; check "play line" $?
 [ "$(echo "$out" | grep -c '^play_robot: .* touches=[0-9]* touches_fwd=[0-9]* push_m=.* kicks=[0-9]* kick_m=[-0-9.]* .* fallen_s=[0-9]* removed_s=[0-9]* lost_s=[0-9]*')" = 4 ]
 check "one play_robot line per robot" $?
 [ "$(echo "$out" | grep -c '^play_actions: team=[a-z]* number=[0-9]* [a-z_]*=[0-9]*')" = 4 ]
@@ -53,7 +53,7 @@ json=$("$SIM" --scenario match $short --seed 7 --json --quiet)
 echo "$json" | grep -q '^{"seed":7,"goals_home":[0-9]*,"goals_away":[0-9]*,.*"crashes":0'; check "json line" $?
 t=$("$SIM" --scenario tournament --games 2 --half-minutes 0.05 --ready-seconds 2 --jobs 2 --seed 11)
 tl=$(echo "$t" | grep '^result: ')
-for k in games=2 win_rate= draw_rate= goal_diff_mean= goal_diff_se= loss=0.00 crashes=0 falls_home= own_goals_home= own_goals_away=; do
+for k in games=2 win_rate= draw_rate= goal_diff_mean= goal_diff_se= loss=0.00 crashes=0 falls_home= own_goals_home= own_goals_away= mouth_home_s=; do
   echo "$tl" | grep -q " $k"; check "tournament result has $k" $?
 done
 [ "$(echo "$t" | grep -c '^game: ')" = 2 ]; check "one game line per game" $?
