@@ -292,13 +292,6 @@ static void act_align(const struct cb_plan_params *p, const struct cb_plan_view 
 {
     (void)pl;
     go_round_ball(p, v, cb_actions_approach_pose(p, v->ball, push_to(p, v)), out);
-    /* Arrived, yet no push starts: within walk_to's tolerances the ball can
-     * lie just beyond charge_bearing, and a pose a line clamped is off the
-     * push line. Turning onto the ball beats standing there. */
-    if (out->type == CB_MOTION_STAND && v->ball_own) {
-        walk(out);
-        out->walk.vturn = clampf(p->turn_gain * atan2f(v->ball_rel.y, v->ball_rel.x), -p->max_turn, p->max_turn);
-    }
     head_on_ball(p, v, out);
 }
 

@@ -250,26 +250,6 @@ static void test_go_to_ball_walks_round_a_ball_between_it_and_the_approach(void 
     assert_int_equal(out.head.mode, CB_HEAD_LOOK_AT);
 }
 
-/* At the approach pose within walk_to's tolerances (0.045 m to the side,
- * 0.19 rad off the other way) the ball lies 0.265 rad off the heading,
- * beyond charge_bearing: the robot turns onto it instead of standing there. */
-static void test_align_at_the_pose_turns_onto_a_ball_it_cannot_push_yet(void **state)
-{
-    (void)state;
-    struct cb_plan_params p = fixture_params();
-    struct cb_plan pl = fresh_plan(&p);
-    struct cb_vec2 ball = cb_vec2_make(0.6f, 0.0f);
-    struct cb_pose2d me = cb_pose2d_make(0.0f, 0.045f, 0.19f);
-    struct cb_plan_view v = fixture_view(2, me, ball);
-    float bearing = atan2f(v.ball_rel.y, v.ball_rel.x);
-    assert_true(fabsf(bearing) > p.charge_bearing);
-    assert_false(cb_actions_applies(CB_ACTION_DRIBBLE, &p, &v));
-    struct cb_motion_request out;
-    cb_actions_act(CB_ACTION_ALIGN_TO_GOAL, &p, &v, &pl, &out);
-    assert_int_equal(out.type, CB_MOTION_WALK);
-    assert_true(out.walk.vturn * bearing > 0.0f);
-}
-
 static void test_block_stands_on_the_own_goal_ball_segment(void **state)
 {
     (void)state;
@@ -512,7 +492,6 @@ int main(void)
         cmocka_unit_test(test_dribble_does_not_start_off_line_or_with_an_old_sighting),
         cmocka_unit_test(test_a_push_walks_on_straight_once_the_ball_is_under_the_camera),
         cmocka_unit_test(test_go_to_ball_walks_round_a_ball_between_it_and_the_approach),
-        cmocka_unit_test(test_align_at_the_pose_turns_onto_a_ball_it_cannot_push_yet),
         cmocka_unit_test(test_block_stands_on_the_own_goal_ball_segment),
         cmocka_unit_test(test_block_keeps_block_min_dist_from_the_ball),
         cmocka_unit_test(test_block_watches_the_spot_a_lost_ball_was_last_known_at),
