@@ -140,14 +140,13 @@ static int setup(struct match *m, const struct sim_match_args *a, char *err, siz
         snprintf(err, n, "out of memory");
         return -1;
     }
-    struct cb_player_config *away = malloc(sizeof *away);
-    if (!away) {
-        free(c);
-        snprintf(err, n, "out of memory");
-        return -1;
-    }
-    *away = m->config;
+    struct cb_player_config *away = NULL; /* NULL: the away team plays m->config too */
     if (a->away_config_dir) {
+        if (!(away = malloc(sizeof *away))) {
+            free(c);
+            snprintf(err, n, "out of memory");
+            return -1;
+        }
         cb_player_default_config(away);
         if (cb_player_load_config(a->away_config_dir, away, &cerr) != 0) {
             snprintf(err, n, "away team: %s", cb_config_error_format(&cerr, msg, sizeof msg));
@@ -157,7 +156,7 @@ static int setup(struct match *m, const struct sim_match_args *a, char *err, siz
         }
     }
     for (int r = 0; r < robots; r++) {
-        *c = m->team[r] ? *away : m->config;
+        *c = m->team[r] && away ? *away : m->config;
         c->player.team_number = m->team[r] ? away_number : home_number;
         c->player.player_number = m->number[r];
         c->player.team_color = m->ref.colour[m->team[r]] == CB_GC_TEAM_BLUE ? CB_TEAM_BLUE : CB_TEAM_RED;
@@ -658,12 +657,13 @@ done:
 void sim_match_print_json(FILE *f, const struct sim_match_args *a, const struct sim_match_result *res)
 {
     fprintf(f,
-            "{\"seed\":%llu,\"goals_home\":%d,\"goals_away\":%d,\"falls\":%d,\"falls_home\":%d,\"removals\":%d,\"crashes\":%d,\"stuck\":%d,"
-            "\"own_goals_home\":%d,\"own_goals_away\":%d,\"mouth_home_s\":%.0f,\"ball_lost\":%d,\"loc_err_med\":%.3f,\"msgs_sent\":%llu,\"loss\":%.2f,\"sim_s\":%.1f,\"cpu_s\":%.1f,"
+            "{\"seed\":%llu,\"goals_home\":%d,\"goals_away\":%d,\"falls\":%d,\"falls_home\":%d,\"removals\":%d,"
+            "\"crashes\":%d,\"stuck\":%d,\"own_goals_home\":%d,\"own_goals_away\":%d,\"mouth_home_s\":%.0f,"
+            "\"ball_lost\":%d,\"loc_err_med\":%.3f,\"msgs_sent\":%llu,\"loss\":%.2f,\"sim_s\":%.1f,\"cpu_s\":%.1f,"
             "\"finished\":%d}\n",
-            (unsigned long long)a->seed, res->score[0], res->score[1], res->falls, res->falls_home, res->removals, res->crashes, res->stuck,
-            res->own_goals[0], res->own_goals[1], res->play.ball_home_mouth_s, res->ball_lost, res->loc_err_med, (unsigned long long)res->msgs_sent, a->loss, res->sim_s, res->cpu_s,
-            res->finished);
+            (unsigned long long)a->seed, res->score[0], res->score[1], res->falls, res->falls_home, res->removals,
+            res->crashes, res->stuck, res->own_goals[0], res->own_goals[1], res->play.ball_home_mouth_s, res->ball_lost,
+            res->loc_err_med, (unsigned long long)res->msgs_sent, a->loss, res->sim_s, res->cpu_s, res->finished);
 }
 
 static const char *behaviour_name(int b)

@@ -174,11 +174,13 @@ int sim_match_cli_main(int argc, char **argv)
         }
         printf("result: scenario=tournament games=%d home=%s away=%s half_minutes=%g robots=%d seed=%llu win_rate=%.3f "
                "draw_rate=%.3f loss_rate=%.3f goal_diff_mean=%.3f goal_diff_se=%.3f loss=%.2f crashes=%d stuck=%d "
-               "ball_lost=%d falls=%d falls_home=%d removals=%d own_goals_home=%d own_goals_away=%d mouth_home_s=%d away_config=%s\n",
+               "ball_lost=%d falls=%d falls_home=%d removals=%d own_goals_home=%d own_goals_away=%d mouth_home_s=%d "
+               "away_config=%s\n",
                r.games, a.home == CB_PLAN_CHASER ? "chaser" : "market", a.away == CB_PLAN_CHASER ? "chaser" : "market",
                t.half_minutes, t.per_team, (unsigned long long)t.seed, r.win_rate, r.draw_rate,
                r.games ? (double)r.losses / r.games : 0.0, r.goal_diff_mean, r.goal_diff_se, a.loss, r.crashes,
-               r.stuck, r.ball_lost, r.falls, r.falls_home, r.removals, r.own_goals_home, r.own_goals_away, r.mouth_home_s, a.away_config_dir ? a.away_config_dir : a.config_dir);
+               r.stuck, r.ball_lost, r.falls, r.falls_home, r.removals, r.own_goals_home, r.own_goals_away, r.mouth_home_s,
+               a.away_config_dir ? a.away_config_dir : a.config_dir);
         return 0;
     }
     struct sim_match_result r;

@@ -156,15 +156,17 @@ void sim_play_stats_step(struct sim_play_stats *s, const struct sim_world *w, co
 
 void sim_play_stats_print(FILE *f, const struct sim_play_stats *s, int n_robots, const int *team, const int *number)
 {
-    fprintf(f, "play: ball_home_half_s=%.0f ball_away_half_s=%.0f ball_still_s=%.0f ball_home_mouth_s=%.0f ball_away_mouth_s=%.0f\n",
+    fprintf(f,
+            "play: ball_home_half_s=%.0f ball_away_half_s=%.0f ball_still_s=%.0f ball_home_mouth_s=%.0f "
+            "ball_away_mouth_s=%.0f\n",
             s->ball_home_half_s, s->ball_away_half_s, s->ball_still_s, s->ball_home_mouth_s, s->ball_away_mouth_s);
     for (int r = 0; r < n_robots; r++) {
         const struct sim_play_robot *o = &s->robot[r];
         fprintf(f,
-                "play_robot: team=%s number=%d reaches=%d touches=%d touches_fwd=%d push_m=%.1f kicks=%d kick_m=%.1f near_s=%.0f "
-                "search_near_s=%.0f fallen_s=%.0f removed_s=%.0f lost_s=%.0f play_s=%.0f\n",
-                team[r] ? "away" : "home", number[r], o->reaches, o->touches, o->touches_fwd, o->push_m, o->kicks, o->kick_m,
-                o->near_s, o->search_near_s, o->fallen_s, o->removed_s, o->lost_s, o->play_s);
+                "play_robot: team=%s number=%d reaches=%d touches=%d touches_fwd=%d push_m=%.1f kicks=%d kick_m=%.1f "
+                "near_s=%.0f search_near_s=%.0f fallen_s=%.0f removed_s=%.0f lost_s=%.0f play_s=%.0f\n",
+                team[r] ? "away" : "home", number[r], o->reaches, o->touches, o->touches_fwd, o->push_m, o->kicks,
+                o->kick_m, o->near_s, o->search_near_s, o->fallen_s, o->removed_s, o->lost_s, o->play_s);
     }
     for (int r = 0; r < n_robots; r++) {
         fprintf(f, "play_actions: team=%s number=%d", team[r] ? "away" : "home", number[r]);

@@ -93,7 +93,8 @@ static void collect(struct child *c, int status, struct sim_tournament_result *r
     }
     c->out[c->len] = '\0';
     close(c->fd);
-    int home = 0, away = 0, crashes = 0, stuck = 0, lost = 0, falls = 0, removals = 0, own_home = 0, own_away = 0, falls_home = 0, mouth = 0;
+    int home = 0, away = 0, crashes = 0, stuck = 0, lost = 0, falls = 0, removals = 0;
+    int own_home = 0, own_away = 0, falls_home = 0, mouth = 0;
     int ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && json_int(c->out, "goals_home", &home) == 0 &&
              json_int(c->out, "goals_away", &away) == 0 && json_int(c->out, "crashes", &crashes) == 0;
     json_int(c->out, "stuck", &stuck);
