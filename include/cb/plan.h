@@ -90,6 +90,7 @@ struct cb_plan_params {
     float ball_timeout;    /* s: own ball estimate older than this is not used */
     int goal_seen_frames;  /* camera frames: both opponent posts seen within this put the goal where they are; 0 never */
     float team_ball_timeout; /* s: a teammate's ball older than this is not used */
+    float own_ball_stale;  /* s: an own ball unseen this long gives way to a teammate's fresher one; 0: never */
     float team_ball_near;  /* m: a teammate's ball closer to me than this is searched for, not used; 0: always used */
     float ball_field_margin; /* m: a ball (own or a teammate's) farther beyond the field's lines is not used */
     float support_dist;    /* m: the supporter's distance behind and beside the ball */

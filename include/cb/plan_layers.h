@@ -60,8 +60,9 @@ struct cb_plan_view {
 };
 
 /* Builds v from the representations. A ball estimate of the own world model
- * younger than p->ball_timeout wins; else the freshest teammate ball younger
- * than p->team_ball_timeout. */
+ * seen within p->ball_timeout wins, unless unseen for p->own_ball_stale with
+ * a teammate's ball seen more recently; else the freshest teammate ball
+ * younger than p->team_ball_timeout. */
 void cb_plan_view_build(const struct cb_plan_params *p, int number, cb_time_us now, const struct cb_game *game,
                         const struct cb_world *world, const struct cb_pose_estimate *pose,
                         const struct cb_team *team, struct cb_plan_view *v);

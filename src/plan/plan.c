@@ -52,6 +52,7 @@ static const struct cb_param_desc plan_params[] = {
     CB_PARAM_F(struct cb_plan_params, "actions", "ball_timeout", ball_timeout, 0.0, 60.0),
     CB_PARAM_I(struct cb_plan_params, "actions", "goal_seen_frames", goal_seen_frames, 0, 1000),
     CB_PARAM_F(struct cb_plan_params, "actions", "team_ball_timeout", team_ball_timeout, 0.0, 60.0),
+    CB_PARAM_F(struct cb_plan_params, "actions", "own_ball_stale", own_ball_stale, 0.0, 60.0),
     CB_PARAM_F(struct cb_plan_params, "actions", "team_ball_near", team_ball_near, 0.0, 10.0),
     CB_PARAM_F(struct cb_plan_params, "actions", "ball_field_margin", ball_field_margin, 0.0, 100.0),
     CB_PARAM_F(struct cb_plan_params, "actions", "support_dist", support_dist, 0.1, 5.0),
@@ -114,6 +115,7 @@ void cb_plan_default_params(struct cb_plan_params *p)
     p->ball_timeout = 3.0f;
     p->goal_seen_frames = 15;
     p->team_ball_timeout = 2.0f;
+    p->own_ball_stale = 0.5f;
     p->team_ball_near = 0.0f;
     p->ball_field_margin = 1.0f;
     p->support_dist = 1.0f;

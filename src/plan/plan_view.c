@@ -21,7 +21,8 @@ static int ball_plausible(const struct cb_plan_params *p, struct cb_vec2 ball)
 }
 
 /* The freshest plausible teammate ball younger than the timeout; returns 0 when none. */
-static int team_ball(const struct cb_plan_params *p, int number, const struct cb_team *team, struct cb_vec2 *ball)
+static int team_ball(const struct cb_plan_params *p, int number, const struct cb_team *team, struct cb_vec2 *ball,
+                     float *age)
 {
     float best = -1.0f;
     for (int i = 0; i < CB_MAX_TEAM; i++) {
@@ -35,6 +36,7 @@ static int team_ball(const struct cb_plan_params *p, int number, const struct cb
             *ball = m->last.ball;
         }
     }
+    *age = best;
     return best >= 0.0f;
 }
 
@@ -101,14 +103,23 @@ void cb_plan_view_build(const struct cb_plan_params *p, int number, cb_time_us n
         v->goal_seen = 1;
     }
     const struct cb_ball_estimate *b = &world->ball;
-    struct cb_vec2 own_rel = cb_vec2_polar(b->dist, b->bearing);
-    if (b->known && b->last_seen && age_s(now, b->last_seen) <= p->ball_timeout &&
-        ball_plausible(p, cb_pose2d_transform(v->me, own_rel))) {
+    struct cb_vec2 own_rel = cb_vec2_polar(b->dist, b->bearing), mate_ball = cb_vec2_make(0.0f, 0.0f);
+    float own_age = b->last_seen ? age_s(now, b->last_seen) : -1.0f, mate_age = -1.0f;
+    int own = b->known && b->last_seen && own_age <= p->ball_timeout &&
+              ball_plausible(p, cb_pose2d_transform(v->me, own_rel));
+    int mate = team_ball(p, number, team, &mate_ball, &mate_age);
+    /* An own ball unseen for own_ball_stale is odometry's guess, most often
+     * of a ball in the blind ring that the feet have moved since: a
+     * teammate's fresher sighting is better. */
+    if (own && mate && p->own_ball_stale > 0.0f && own_age > p->own_ball_stale && mate_age < own_age)
+        own = 0;
+    if (own) {
         v->ball_own = v->ball_known = 1;
         v->ball_age_s = age_s(now, b->last_seen);
         v->ball_rel = own_rel;
         v->ball = cb_pose2d_transform(v->me, v->ball_rel);
-    } else if (team_ball(p, number, team, &v->ball)) {
+    } else if (mate) {
+        v->ball = mate_ball;
         v->ball_rel = cb_pose2d_inverse_transform(v->me, v->ball);
         /* A teammate's ball close to me that I do not see is most often in
          * the blind ring round my feet; team_ball_near > 0 searches for it

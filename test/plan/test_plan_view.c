@@ -75,6 +75,37 @@ static void test_teammate_ball_when_the_own_one_is_old(void **state)
     assert_near(v.ball_rel.y, -1.5, 1e-5);
 }
 
+/* The own ball last seen 0.1 s ago (own_ball() at now 1.0 s) is mine even
+ * with a teammate's of 0.05 s; unseen 1.1 s (now 2.0 s), past
+ * own_ball_stale (0.5 s here), a teammate's 0.3 s old one wins; one older
+ * than mine does not. */
+static void test_stale_own_ball_gives_way_to_a_fresher_teammate_ball(void **state)
+{
+    (void)state;
+    struct cb_plan_params p = fixture_params();
+    p.own_ball_stale = 0.5f;
+    struct inputs in;
+    inputs_init(&in);
+    own_ball(&in, 1.0f, 0.0f);
+    mate(&in, 3, 0, 0, 1, 0.5f, -1.0f, 0.05f);
+    struct cb_plan_view v;
+    cb_plan_view_build(&p, 2, 1000000, &in.game, &in.world, &in.pose, &in.team, &v);
+    assert_true(v.ball_own);
+    mate(&in, 3, 0, 0, 1, 0.5f, -1.0f, 0.3f);
+    cb_plan_view_build(&p, 2, 2000000, &in.game, &in.world, &in.pose, &in.team, &v);
+    assert_true(v.ball_known);
+    assert_false(v.ball_own);
+    assert_near(v.ball.x, 0.5, 1e-6);
+    assert_near(v.ball.y, -1.0, 1e-6);
+    mate(&in, 3, 0, 0, 1, 0.5f, -1.0f, 1.5f);
+    cb_plan_view_build(&p, 2, 2000000, &in.game, &in.world, &in.pose, &in.team, &v);
+    assert_true(v.ball_own);
+    p.own_ball_stale = 0.0f; /* off: the own ball while younger than ball_timeout */
+    mate(&in, 3, 0, 0, 1, 0.5f, -1.0f, 0.3f);
+    cb_plan_view_build(&p, 2, 2000000, &in.game, &in.world, &in.pose, &in.team, &v);
+    assert_true(v.ball_own);
+}
+
 /* By default a teammate's ball at my feet is taken (it is most often in
  * the blind ring round them, where I cannot see it); with team_ball_near
  * set, one closer than that is searched for instead. */
@@ -196,6 +227,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_own_ball_is_put_in_the_field_frame),
         cmocka_unit_test(test_teammate_ball_when_the_own_one_is_old),
+        cmocka_unit_test(test_stale_own_ball_gives_way_to_a_fresher_teammate_ball),
         cmocka_unit_test(test_teammate_ball_close_by_is_used_by_default),
         cmocka_unit_test(test_the_goal_is_where_both_its_posts_were_just_seen),
         cmocka_unit_test(test_ball_far_beyond_the_field_is_not_used),
