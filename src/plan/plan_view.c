@@ -115,7 +115,7 @@ void cb_plan_view_build(const struct cb_plan_params *p, int number, cb_time_us n
         own = 0;
     if (own) {
         v->ball_own = v->ball_known = 1;
-        v->ball_age_s = age_s(now, b->last_seen);
+        v->ball_age_s = own_age;
         v->ball_rel = own_rel;
         v->ball = cb_pose2d_transform(v->me, v->ball_rel);
     } else if (mate) {
