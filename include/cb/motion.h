@@ -28,7 +28,11 @@
  * sees the soles turn on the carpet) and/or the legs' kinematics (the sole's
  * yaw held still). The sum, scaled per axis (odometry_gain) and blended per
  * axis (odometry_model) with the walk engine's model of its executed steps
- * where it has one (the CPG walk), goes into cb_odometry.
+ * where it has one (the CPG walk), goes into cb_odometry. Off the feet (a
+ * fall, lying, a get-up, a kick), with a yaw gyro, the gyro's rates are
+ * integrated into the torso's attitude, and the heading it has turned by
+ * when the robot stands again is added (a back get-up rolls over and turns
+ * the robot by up to half a turn); the position is not guessed at.
  *
  * Configuration: config/motion.ini (cb_motion_param_table), config/walk.ini
  * (cb_walk_param_table, into params.walk) and the key-frame files
@@ -105,6 +109,9 @@ struct cb_motion {
     int odo_support;                  /* enum cb_foot held on the ground, -1 before the first cycle */
     struct cb_transform3 odo_feet[2]; /* m, both soles in the torso frame at the last odometry cycle */
     float odo_tilt[2];                /* rad, the board's roll and pitch then */
+    int off_feet;                     /* 1 while the odometry is off (a fall, a get-up, a key-frame motion) */
+    struct cb_mat3 off_attitude;      /* the torso's attitude since then, from the gyro, in the frame of the
+                                         last odometry cycle's heading */
     struct cb_motion_stand stand;
     struct cb_cpg_walk cpg;
     struct cb_sine_walk sine;

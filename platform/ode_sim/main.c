@@ -313,6 +313,9 @@ int main(int argc, char **argv)
     if (a.scenario == SIM_SCENARIO_GETUP)
         printf(" getups=%d upright_s=%.2f failures=%d upright_front_s=%.2f upright_back_s=%.2f", r.getups, r.upright_s,
                r.failures, r.upright_side_s[0], r.upright_side_s[1]);
+    if (a.scenario == SIM_SCENARIO_GETUP)
+        printf(" turn_front=%.3f turn_back=%.3f odo_turn_err_front=%.3f odo_turn_err_back=%.3f", r.turn_side[0],
+               r.turn_side[1], r.odo_turn_err_side[0], r.odo_turn_err_side[1]);
     if (a.scenario == SIM_SCENARIO_KICK)
         printf(" kick_leg=%s ball_travel_m=%.3f", a.kick_leg == CB_FOOT_LEFT ? "left" : "right", r.ball_travel_m);
     if (a.scenario == SIM_SCENARIO_TARGETS)

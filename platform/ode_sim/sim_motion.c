@@ -24,7 +24,9 @@
  *          engine running and the torso within 0.3 rad of upright
  *          (upright_front_s, upright_back_s: each fall's); failures: falls
  *          not recovered within 10 s. Each fall starts from a fresh stand so a
- *          failed first get-up does not spoil the second.
+ *          failed first get-up does not spoil the second. turn_front/back: the
+ *          torso's true heading change over each fall and get-up;
+ *          odo_turn_err_front/back: the odometry's error on it.
  * kick     the ball's centre 0.12 m in front of the kicking foot's toe (the
  *          sole box's front edge); CB_MOTION_KICK; the default 12 s lets the ball
  *          come to rest;
@@ -292,6 +294,9 @@ static int run_getup(const struct sim_params *p, const struct cb_body *body, con
         }
         for (int c = 0; c < 150; c++)
             sim_world_cycle(w);
+        double before[3];
+        sim_robot_torso_pose(w, 0, before);
+        float odo_before = rb->player.motion.odometry.pose.theta;
         double imp[3] = {(side == 0 ? 1 : -1) * cb_rng_range(&rng, 3.0f, 4.0f), cb_rng_range(&rng, -0.3f, 0.3f), 0};
         sim_robot_push(w, 0, imp);
         int64_t limit = (int64_t)llround(GETUP_LIMIT * 1e6 / SIM_CYCLE_US);
@@ -320,6 +325,11 @@ static int run_getup(const struct sim_params *p, const struct cb_body *body, con
         /* stand still a moment */
         for (c = 0; c < 100; c++)
             sim_world_cycle(w);
+        double after[3];
+        sim_robot_torso_pose(w, 0, after);
+        res->turn_side[side] = cb_angle_diff((float)after[2], (float)before[2]);
+        float odo_turn = cb_angle_diff(rb->player.motion.odometry.pose.theta, odo_before);
+        res->odo_turn_err_side[side] = fabs(cb_angle_diff(odo_turn, (float)res->turn_side[side]));
     }
     res->falls = rb->falls;
     res->sim_s = (double)w->now * 1e-6;

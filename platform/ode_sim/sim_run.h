@@ -87,6 +87,8 @@ struct sim_run_result {
     /* getup */
     double upright_s;           /* largest time from the fall to standing */
     double upright_side_s[2];   /* s, the same for the fall onto the front [0] and onto the back [1] */
+    double turn_side[2];        /* rad, the torso's true heading change over each fall and get-up */
+    double odo_turn_err_side[2]; /* rad, |odometry's heading change - the true one| over each */
     int getups, failures;
     /* kick */
     double ball_travel_m;

@@ -380,6 +380,42 @@ static void odometry_update(struct cb_motion *m, const struct cb_motion_params *
     m->odo_tilt[1] = s->torso_angle[1];
 }
 
+/* Off its feet (falling, lying, a get-up, a key-frame motion) the legs say
+ * nothing of how the robot turns, and a back get-up that rolls over turns it
+ * by up to half a turn: the gyro's rates are integrated into the torso's
+ * attitude instead, starting from the last odometry cycle's. Without a yaw
+ * gyro (odometry_gyro_yaw 0) the integral would be wrong: nothing is kept. */
+static void off_feet_track(struct cb_motion *m, const struct cb_motion_params *p, const struct cb_sensors *s,
+                           float dt)
+{
+    if (p->odometry_gyro_yaw <= 0.0f || m->odo_support < 0)
+        return;
+    if (!m->off_feet) {
+        m->off_feet = 1;
+        m->off_attitude = torso_attitude(0.0f, m->odo_tilt);
+    }
+    struct cb_vec3 w = cb_vec3_make(s->gyro[0], s->gyro[1], s->gyro[2]);
+    float rate = cb_vec3_norm(w);
+    if (rate < 1e-6f)
+        return;
+    /* The gyro reads in the torso frame: the step turns the attitude from its right. */
+    struct cb_mat3 step = cb_mat3_rot_axis(w, rate * dt);
+    m->off_attitude = cb_mat3_mul(&m->off_attitude, &step);
+}
+
+/* Back on its feet: the heading the attitude ended with turns the odometry,
+ * and the legs' chain starts afresh (the soles have moved meanwhile). */
+static void off_feet_land(struct cb_motion *m, const struct cb_motion_params *p)
+{
+    if (!m->off_feet)
+        return;
+    m->off_feet = 0;
+    float turn = atan2f(m->off_attitude.m[1][0], m->off_attitude.m[0][0]);
+    float gain = p->odometry_gain[2] * p->odometry_gyro_yaw;
+    m->odometry.pose.theta = cb_angle_normalize(m->odometry.pose.theta + gain * turn);
+    m->odo_support = -1;
+}
+
 void cb_motion_step(struct cb_motion *m, const struct cb_motion_params *p, const struct cb_motion_request *req,
                     const struct cb_sensors *sensors, cb_time_us now, struct cb_actuators *act,
                     struct cb_odometry *odo, struct cb_motion_status *status)
@@ -483,8 +519,12 @@ void cb_motion_step(struct cb_motion *m, const struct cb_motion_params *p, const
     }
     memcpy(m->target, out.position, sizeof m->target);
 
-    if (upright_engine && !m->fallen)
+    if (upright_engine && !m->fallen) {
+        off_feet_land(m, p);
         odometry_update(m, p, sensors, &out, dt);
+    } else {
+        off_feet_track(m, p, sensors, dt);
+    }
 
     act->stamp = now;
     memcpy(act->position, out.position, sizeof act->position);

@@ -267,6 +267,76 @@ static void test_yaw_gyro_turns_the_odometry(void **state)
     assert_near(r.o.pose.theta - t1, 0.5 / cos(0.3), 1e-3);
 }
 
+/* Runs n cycles with the gyro reading (x, y, z) rad/s. */
+static void spin(struct rig *r, float x, float y, float z, int n)
+{
+    r->s.gyro[0] = x;
+    r->s.gyro[1] = y;
+    r->s.gyro[2] = z;
+    run(r, n);
+    r->s.gyro[0] = r->s.gyro[1] = r->s.gyro[2] = 0.0f;
+}
+
+/* A fall onto the front (pi/2 about the torso's y in 0.5 s), a turn of
+ * 0.8 rad about the vertical while lying (the torso's -x points up then),
+ * and the get-up back (-pi/2 about y): the odometry's heading turns by the
+ * 0.8 rad, which the legs, off the ground, cannot see. */
+static void test_turn_while_fallen_turns_the_odometry(void **state)
+{
+    (void)state;
+    struct rig r;
+    rig_init(&r);
+    run(&r, 10);
+    float t0 = r.o.pose.theta;
+    for (int i = 1; i <= 50; i++) {
+        r.s.torso_angle[1] = 0.5f * (float)CB_PI * (float)i / 50.0f;
+        spin(&r, 0.0f, (float)CB_PI, 0.0f, 1);
+    }
+    spin(&r, -0.8f, 0.0f, 0.0f, 100);
+    run(&r, 300);
+    assert_int_equal(r.st.fallen, 1);
+    assert_near(r.o.pose.theta, t0, 1e-6); /* nothing while off the feet */
+    float x0 = r.o.pose.x, y0 = r.o.pose.y; /* the tipping before the safe fall has moved it */
+    int guard = 0;
+    while (motion.engine != CB_ENGINE_KEYFRAME && guard++ < 1000)
+        run(&r, 1);
+    for (int i = 49; i >= 0; i--) {
+        r.s.torso_angle[1] = 0.5f * (float)CB_PI * (float)i / 50.0f;
+        spin(&r, 0.0f, -(float)CB_PI, 0.0f, 1);
+    }
+    guard = 0;
+    while (motion.engine != CB_ENGINE_STAND && guard++ < 3000)
+        run(&r, 1);
+    run(&r, 10);
+    assert_int_equal(r.st.fallen, 0);
+    assert_near(cb_angle_diff(r.o.pose.theta, t0), 0.8, 0.01);
+    assert_near(r.o.pose.x, x0, 0.01); /* standing up, the legs' chain starts afresh: no jump */
+    assert_near(r.o.pose.y, y0, 0.01);
+}
+
+/* Without a yaw gyro a turn while fallen is not guessed at. */
+static void test_turn_while_fallen_needs_the_yaw_gyro(void **state)
+{
+    (void)state;
+    struct rig r;
+    rig_init(&r);
+    params.odometry_gyro_yaw = 0.0f;
+    run(&r, 10);
+    float t0 = r.o.pose.theta;
+    r.s.torso_angle[1] = 1.5f;
+    spin(&r, -0.8f, 0.0f, 0.0f, 100);
+    run(&r, 300);
+    int guard = 0;
+    while (motion.engine != CB_ENGINE_KEYFRAME && guard++ < 1000)
+        run(&r, 1);
+    r.s.torso_angle[1] = 0.0f;
+    guard = 0;
+    while (motion.engine != CB_ENGINE_STAND && guard++ < 3000)
+        run(&r, 1);
+    run(&r, 10);
+    assert_near(cb_angle_diff(r.o.pose.theta, t0), 0.0, 0.05);
+}
+
 /* The robot tips forward rigidly about its loaded left toe (joints still,
  * the board's pitch 0 -> 0.1 rad): the torso moves so the toe stays where it
  * was. */
@@ -359,6 +429,8 @@ int main(void)
         cmocka_unit_test(test_forward_walk_odometry_moves_forward),
         cmocka_unit_test(test_turn_command_turns_the_kinematic_odometry),
         cmocka_unit_test(test_yaw_gyro_turns_the_odometry),
+        cmocka_unit_test(test_turn_while_fallen_turns_the_odometry),
+        cmocka_unit_test(test_turn_while_fallen_needs_the_yaw_gyro),
         cmocka_unit_test(test_tipping_about_the_toe_keeps_the_toe_still),
         cmocka_unit_test(test_shipped_gyro_yaw_needs_a_three_axis_gyro),
         cmocka_unit_test(test_model_odometry_is_the_executed_step_rate),

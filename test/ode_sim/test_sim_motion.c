@@ -37,6 +37,18 @@ static void test_getup_stands_up_from_the_front_and_from_the_back(void **state)
                 1e-9);
 }
 
+/* The back get-up rolls over and turns the robot by more than a right
+ * angle; the odometry, off the feet meanwhile, follows it by the gyro. */
+static void test_getup_turn_is_in_the_odometry(void **state)
+{
+    (void)state;
+    struct sim_run_result r;
+    run(SIM_SCENARIO_GETUP, -1, 7, &r);
+    assert_true(fabs(r.turn_side[1]) > 1.5);
+    assert_true(r.odo_turn_err_side[0] < 0.05);
+    assert_true(r.odo_turn_err_side[1] < 0.05);
+}
+
 /* The ball starts 0.12 m beyond the toe, clear of the foot: in the first
  * 0.5 s (weight shift, before any swing) it does not move. With the old
  * placement (0.12 m from the ankle, inside the toe) it was shot ~0.3 m. */
@@ -64,6 +76,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_getup_stands_up_from_the_front_and_from_the_back),
+        cmocka_unit_test(test_getup_turn_is_in_the_odometry),
         cmocka_unit_test(test_kick_ball_starts_clear_of_the_foot),
         cmocka_unit_test(test_kick_sends_the_ball_forward_without_falling),
     };
