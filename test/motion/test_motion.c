@@ -267,6 +267,13 @@ static void test_yaw_gyro_turns_the_odometry(void **state)
     assert_near(r.o.pose.theta - t1, 0.5 / cos(0.3), 1e-3);
 }
 
+/* Runs until the engine runs, at most limit cycles. */
+static void run_until_engine(struct rig *r, int engine, int limit)
+{
+    for (int guard = 0; motion.engine != engine && guard < limit; guard++)
+        run(r, 1);
+}
+
 /* Runs n cycles with the gyro reading (x, y, z) rad/s. */
 static void spin(struct rig *r, float x, float y, float z, int n)
 {
@@ -297,16 +304,12 @@ static void test_turn_while_fallen_turns_the_odometry(void **state)
     assert_int_equal(r.st.fallen, 1);
     assert_near(r.o.pose.theta, t0, 1e-6); /* nothing while off the feet */
     float x0 = r.o.pose.x, y0 = r.o.pose.y; /* the tipping before the safe fall has moved it */
-    int guard = 0;
-    while (motion.engine != CB_ENGINE_KEYFRAME && guard++ < 1000)
-        run(&r, 1);
+    run_until_engine(&r, CB_ENGINE_KEYFRAME, 1000);
     for (int i = 49; i >= 0; i--) {
         r.s.torso_angle[1] = 0.5f * (float)CB_PI * (float)i / 50.0f;
         spin(&r, 0.0f, -(float)CB_PI, 0.0f, 1);
     }
-    guard = 0;
-    while (motion.engine != CB_ENGINE_STAND && guard++ < 3000)
-        run(&r, 1);
+    run_until_engine(&r, CB_ENGINE_STAND, 3000);
     run(&r, 10);
     assert_int_equal(r.st.fallen, 0);
     assert_near(cb_angle_diff(r.o.pose.theta, t0), 0.8, 0.01);
@@ -326,13 +329,9 @@ static void test_turn_while_fallen_needs_the_yaw_gyro(void **state)
     r.s.torso_angle[1] = 1.5f;
     spin(&r, -0.8f, 0.0f, 0.0f, 100);
     run(&r, 300);
-    int guard = 0;
-    while (motion.engine != CB_ENGINE_KEYFRAME && guard++ < 1000)
-        run(&r, 1);
+    run_until_engine(&r, CB_ENGINE_KEYFRAME, 1000);
     r.s.torso_angle[1] = 0.0f;
-    guard = 0;
-    while (motion.engine != CB_ENGINE_STAND && guard++ < 3000)
-        run(&r, 1);
+    run_until_engine(&r, CB_ENGINE_STAND, 3000);
     run(&r, 10);
     assert_near(cb_angle_diff(r.o.pose.theta, t0), 0.0, 0.05);
 }
