@@ -310,12 +310,12 @@ int main(int argc, char **argv)
         printf(" engine=%s vx=%g vy=%g vturn=%g speed_x=%.4f speed_y=%.4f turn_dps=%.2f odo_err_rel=%.4f odo_err_seg=%.4f distance_m=%.2f",
                a.engine == CB_WALK_SINE ? "sine" : a.engine == CB_WALK_STATIC ? "static" : a.engine == CB_WALK_CPG ? "cpg" : "ini",
                a.vx, a.vy, a.vturn, r.speed_x, r.speed_y, r.turn_dps, r.odo_err_rel, r.odo_err_seg, r.distance);
-    if (a.scenario == SIM_SCENARIO_GETUP)
+    if (a.scenario == SIM_SCENARIO_GETUP) {
         printf(" getups=%d upright_s=%.2f failures=%d upright_front_s=%.2f upright_back_s=%.2f", r.getups, r.upright_s,
                r.failures, r.upright_side_s[0], r.upright_side_s[1]);
-    if (a.scenario == SIM_SCENARIO_GETUP)
         printf(" turn_front=%.3f turn_back=%.3f odo_turn_err_front=%.3f odo_turn_err_back=%.3f", r.turn_side[0],
                r.turn_side[1], r.odo_turn_err_side[0], r.odo_turn_err_side[1]);
+    }
     if (a.scenario == SIM_SCENARIO_KICK)
         printf(" kick_leg=%s ball_travel_m=%.3f", a.kick_leg == CB_FOOT_LEFT ? "left" : "right", r.ball_travel_m);
     if (a.scenario == SIM_SCENARIO_TARGETS)
