@@ -62,6 +62,7 @@ enum cb_action_id {
     CB_ACTION_READY_POSITION,
     CB_ACTION_GUARD_GOAL,
     CB_ACTION_CLEAR_BALL,
+    CB_ACTION_CLEAR_ZONE,
     CB_ACTION_NUM
 };
 
@@ -117,6 +118,8 @@ struct cb_plan_params {
     /* Goalkeeper. */
     float guard_dist;      /* m: the goalkeeper's distance in front of its goal line */
     float clear_margin;    /* m: the ball this far beyond the penalty area is left to the others */
+    /* Defender. */
+    float zone_margin;     /* m: the defender clears a ball in its penalty area widened by this (clear_zone) */
 };
 
 struct cb_plan {

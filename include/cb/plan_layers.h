@@ -127,6 +127,9 @@ struct cb_pose2d cb_goalkeeper_guard_pose(const struct cb_plan_params *p, const 
 /* Whether the ball at ball (field frame) is the goalkeeper's to clear: in its
  * penalty area widened by p->clear_margin. */
 int cb_goalkeeper_should_clear(const struct cb_plan_params *p, const struct cb_field *f, struct cb_vec2 ball);
+/* Whether ball (field frame) lies in the own penalty area widened by margin
+ * (m) on its three open sides. */
+int cb_goalkeeper_in_area(const struct cb_field *f, struct cb_vec2 ball, float margin);
 
 /* ---------------------------------------------------------------- roles */
 

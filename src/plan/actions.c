@@ -204,6 +204,11 @@ static int applies_clear(const struct cb_plan_params *p, const struct cb_plan_vi
     return v->ball_known && cb_goalkeeper_should_clear(p, &cb_field_2008, v->ball);
 }
 
+static int applies_clear_zone(const struct cb_plan_params *p, const struct cb_plan_view *v)
+{
+    return v->ball_known && cb_goalkeeper_in_area(&cb_field_2008, v->ball, p->zone_margin);
+}
+
 /* ---------------------------------------------------------------- acts */
 
 static void act_shoot(const struct cb_plan_params *p, const struct cb_plan_view *v, struct cb_plan *pl,
@@ -472,6 +477,7 @@ static const struct action actions[CB_ACTION_NUM] = {
     [CB_ACTION_READY_POSITION] = {applies_always, act_ready},
     [CB_ACTION_GUARD_GOAL] = {applies_always, act_guard},
     [CB_ACTION_CLEAR_BALL] = {applies_clear, act_clear},
+    [CB_ACTION_CLEAR_ZONE] = {applies_clear_zone, act_clear},
 };
 
 int cb_actions_applies(int id, const struct cb_plan_params *p, const struct cb_plan_view *v)
@@ -490,9 +496,10 @@ void cb_actions_act(int id, const struct cb_plan_params *p, const struct cb_plan
     out->head.speed = p->head_speed;
     if (id <= CB_ACTION_NONE || id >= CB_ACTION_NUM)
         return;
-    if (id != CB_ACTION_SHOOT && id != CB_ACTION_PASS && id != CB_ACTION_CLEAR_BALL)
+    int clear = id == CB_ACTION_CLEAR_BALL || id == CB_ACTION_CLEAR_ZONE;
+    if (id != CB_ACTION_SHOOT && id != CB_ACTION_PASS && !clear)
         pl->kick_since = 0;
-    if (id != CB_ACTION_DRIBBLE && id != CB_ACTION_CLEAR_BALL)
+    if (id != CB_ACTION_DRIBBLE && !clear)
         pl->charge_until = 0; /* another action took over: the push is off */
     actions[id].act(p, v, pl, out);
 }

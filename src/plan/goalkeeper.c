@@ -27,9 +27,13 @@ struct cb_pose2d cb_goalkeeper_guard_pose(const struct cb_plan_params *p, const 
     return cb_pose2d_make(x, y, heading);
 }
 
-int cb_goalkeeper_should_clear(const struct cb_plan_params *p, const struct cb_field *f, struct cb_vec2 ball)
+int cb_goalkeeper_in_area(const struct cb_field *f, struct cb_vec2 ball, float margin)
 {
     float line = -0.5f * f->length;
-    return ball.x <= line + f->penalty_depth + p->clear_margin &&
-           fabsf(ball.y) <= 0.5f * f->penalty_width + p->clear_margin;
+    return ball.x <= line + f->penalty_depth + margin && fabsf(ball.y) <= 0.5f * f->penalty_width + margin;
+}
+
+int cb_goalkeeper_should_clear(const struct cb_plan_params *p, const struct cb_field *f, struct cb_vec2 ball)
+{
+    return cb_goalkeeper_in_area(f, ball, p->clear_margin);
 }

@@ -9,7 +9,7 @@
 
 const char *const cb_action_names[CB_ACTION_NUM + 1] = {
     "none",  "shoot",          "pass",          "dribble",     "align_to_goal", "go_to_ball", "block",
-    "position", "search_ball", "return_to_own_half", "ready_position", "guard_goal", "clear_ball", NULL};
+    "position", "search_ball", "return_to_own_half", "ready_position", "guard_goal", "clear_ball", "clear_zone", NULL};
 
 static const char *const behaviour_names[] = {"market", "chaser", NULL};
 
@@ -75,6 +75,7 @@ static const struct cb_param_desc plan_params[] = {
     CB_PARAM_F(struct cb_plan_params, "skills", "turn_slowdown", turn_slowdown, 0.0, 1.0),
     CB_PARAM_F(struct cb_plan_params, "goalkeeper", "guard_dist", guard_dist, 0.0, 1.0),
     CB_PARAM_F(struct cb_plan_params, "goalkeeper", "clear_margin", clear_margin, 0.0, 2.0),
+    CB_PARAM_F(struct cb_plan_params, "defender", "zone_margin", zone_margin, 0.0, 3.0),
 };
 
 const struct cb_param_table cb_plan_param_table = {
@@ -85,7 +86,7 @@ static const int default_chains[CB_PLAN_ROLE_KIND_NUM][CB_PLAN_MAX_CHAIN] = {
     [CB_PLAN_ROLE_ATTACKER] = {CB_ACTION_SHOOT, CB_ACTION_PASS, CB_ACTION_DRIBBLE, CB_ACTION_ALIGN_TO_GOAL,
                                CB_ACTION_GO_TO_BALL, CB_ACTION_SEARCH_BALL},
     [CB_PLAN_ROLE_DEFENDER] = {CB_ACTION_RETURN_TO_OWN_HALF, CB_ACTION_DRIBBLE, CB_ACTION_ALIGN_TO_GOAL,
-                               CB_ACTION_CLEAR_BALL, CB_ACTION_BLOCK, CB_ACTION_SEARCH_BALL},
+                               CB_ACTION_CLEAR_ZONE, CB_ACTION_BLOCK, CB_ACTION_SEARCH_BALL},
     [CB_PLAN_ROLE_SUPPORTER] = {CB_ACTION_POSITION, CB_ACTION_SEARCH_BALL},
     [CB_PLAN_ROLE_CHASER] = {CB_ACTION_SHOOT, CB_ACTION_DRIBBLE, CB_ACTION_ALIGN_TO_GOAL, CB_ACTION_GO_TO_BALL,
                              CB_ACTION_SEARCH_BALL},
@@ -138,6 +139,7 @@ void cb_plan_default_params(struct cb_plan_params *p)
     p->turn_slowdown = 0.7f;
     p->guard_dist = 0.25f;
     p->clear_margin = 0.2f;
+    p->zone_margin = 0.2f;
 }
 
 void cb_plan_init(struct cb_plan *pl, const struct cb_plan_params *p)

@@ -35,6 +35,19 @@ static void test_clears_only_in_its_area(void **state)
     assert_false(cb_goalkeeper_should_clear(&p, &cb_field_2008, cb_vec2_make(-2.8f, 1.3f)));
 }
 
+/* The area widened by a margin on its three open sides: x <= -2.4 + m,
+ * |y| <= 1.0 + m. */
+static void test_area_widens_by_the_margin(void **state)
+{
+    (void)state;
+    const struct cb_field *f = &cb_field_2008;
+    assert_true(cb_goalkeeper_in_area(f, cb_vec2_make(-2.4f, 1.0f), 0.0f));
+    assert_false(cb_goalkeeper_in_area(f, cb_vec2_make(-2.3f, 0.0f), 0.0f));
+    assert_true(cb_goalkeeper_in_area(f, cb_vec2_make(-1.85f, 1.55f), 0.6f));
+    assert_false(cb_goalkeeper_in_area(f, cb_vec2_make(-1.75f, 0.0f), 0.6f));
+    assert_false(cb_goalkeeper_in_area(f, cb_vec2_make(-2.9f, 1.65f), 0.6f));
+}
+
 static void test_goalkeeper_chain_guards_when_the_ball_is_far(void **state)
 {
     (void)state;
@@ -103,6 +116,7 @@ int main(void)
         cmocka_unit_test(test_guard_pose_is_on_the_goal_ball_line),
         cmocka_unit_test(test_guard_pose_stays_between_the_posts),
         cmocka_unit_test(test_clears_only_in_its_area),
+        cmocka_unit_test(test_area_widens_by_the_margin),
         cmocka_unit_test(test_goalkeeper_chain_guards_when_the_ball_is_far),
         cmocka_unit_test(test_goalkeeper_clears_a_ball_in_its_area),
         cmocka_unit_test(test_goalkeeper_scans_wide_without_a_ball),

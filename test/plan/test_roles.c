@@ -53,7 +53,32 @@ static void test_default_defender_clears_its_penalty_area(void **state)
     struct cb_motion_request out;
     default_defender(&p, &r, &pl);
     struct cb_plan_view v = fixture_view(3, cb_pose2d_make(-2.0f, 1.0f, 0), cb_vec2_make(-2.7f, 0.2f));
-    assert_int_equal(cb_actions_run_chain(r.chain, r.n_chain, &p, &v, &pl, &out), CB_ACTION_CLEAR_BALL);
+    assert_int_equal(cb_actions_run_chain(r.chain, r.n_chain, &p, &v, &pl, &out), CB_ACTION_CLEAR_ZONE);
+}
+
+/* The defender's zone is the penalty area widened by zone_margin, apart
+ * from the goalkeeper's clear_margin: with 0.6 and 0.2, a ball at
+ * (-2.0, 1.4) (0.4 m beyond the area in x and y) is the defender's to
+ * clear and not the goalkeeper's, which guards its goal. */
+static void test_defender_clears_its_own_wider_zone(void **state)
+{
+    (void)state;
+    struct cb_plan_params p = fixture_params();
+    p.zone_margin = 0.6f;
+    p.clear_margin = 0.2f;
+    struct cb_plan_role r;
+    struct cb_plan pl;
+    struct cb_motion_request out;
+    default_defender(&p, &r, &pl);
+    struct cb_plan_view v = fixture_view(3, cb_pose2d_make(-1.5f, 0.0f, 0), cb_vec2_make(-2.0f, 1.4f));
+    assert_int_equal(cb_actions_run_chain(r.chain, r.n_chain, &p, &v, &pl, &out), CB_ACTION_CLEAR_ZONE);
+    assert_int_equal(out.type, CB_MOTION_WALK);
+    struct cb_plan_role k;
+    cb_roles_make(&p, CB_PLAN_ROLE_GOALKEEPER, &k);
+    struct cb_plan_view g = fixture_view(1, cb_pose2d_make(-2.75f, 0, 0), cb_vec2_make(-2.0f, 1.4f));
+    assert_int_equal(cb_actions_run_chain(k.chain, k.n_chain, &p, &g, &pl, &out), CB_ACTION_GUARD_GOAL);
+    p.zone_margin = 0.2f;
+    assert_int_equal(cb_actions_run_chain(r.chain, r.n_chain, &p, &v, &pl, &out), CB_ACTION_BLOCK);
 }
 
 static void test_factory_stops_a_chain_at_none(void **state)
@@ -221,6 +246,7 @@ int main(void)
         cmocka_unit_test(test_factory_builds_the_attacker_chain_of_the_config),
         cmocka_unit_test(test_default_defender_plays_a_ball_that_comes_to_it),
         cmocka_unit_test(test_default_defender_clears_its_penalty_area),
+        cmocka_unit_test(test_defender_clears_its_own_wider_zone),
         cmocka_unit_test(test_factory_stops_a_chain_at_none),
         cmocka_unit_test(test_factory_refuses_an_unknown_role),
         cmocka_unit_test(test_config_refuses_an_unknown_action_name),
