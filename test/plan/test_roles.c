@@ -44,16 +44,27 @@ static void test_default_defender_plays_a_ball_that_comes_to_it(void **state)
 
 /* The ball in the own penalty area (x < -2.4), the defender beside it,
  * not behind it: it goes to clear it rather than block. */
+/* What the default defender, robot 3 at me with a fresh plan, does with the
+ * ball at ball (field frame); the motion type it asks for in *type. */
+static int defender_acts(const struct cb_plan_params *p, struct cb_pose2d me, struct cb_vec2 ball, int *type)
+{
+    struct cb_plan_role r;
+    struct cb_plan pl;
+    struct cb_motion_request out;
+    default_defender(p, &r, &pl);
+    struct cb_plan_view v = fixture_view(3, me, ball);
+    int action = cb_actions_run_chain(r.chain, r.n_chain, p, &v, &pl, &out);
+    *type = out.type;
+    return action;
+}
+
 static void test_default_defender_clears_its_penalty_area(void **state)
 {
     (void)state;
     struct cb_plan_params p = fixture_params();
-    struct cb_plan_role r;
-    struct cb_plan pl;
-    struct cb_motion_request out;
-    default_defender(&p, &r, &pl);
-    struct cb_plan_view v = fixture_view(3, cb_pose2d_make(-2.0f, 1.0f, 0), cb_vec2_make(-2.7f, 0.2f));
-    assert_int_equal(cb_actions_run_chain(r.chain, r.n_chain, &p, &v, &pl, &out), CB_ACTION_CLEAR_ZONE);
+    int type;
+    assert_int_equal(defender_acts(&p, cb_pose2d_make(-2.0f, 1.0f, 0), cb_vec2_make(-2.7f, 0.2f), &type),
+                     CB_ACTION_CLEAR_ZONE);
 }
 
 /* The defender's zone is the penalty area widened by zone_margin, apart
@@ -66,19 +77,20 @@ static void test_defender_clears_its_own_wider_zone(void **state)
     struct cb_plan_params p = fixture_params();
     p.zone_margin = 0.6f;
     p.clear_margin = 0.2f;
-    struct cb_plan_role r;
+    int type;
+    struct cb_pose2d me = cb_pose2d_make(-1.5f, 0.0f, 0);
+    struct cb_vec2 ball = cb_vec2_make(-2.0f, 1.4f);
+    assert_int_equal(defender_acts(&p, me, ball, &type), CB_ACTION_CLEAR_ZONE);
+    assert_int_equal(type, CB_MOTION_WALK);
+    struct cb_plan_role k;
     struct cb_plan pl;
     struct cb_motion_request out;
-    default_defender(&p, &r, &pl);
-    struct cb_plan_view v = fixture_view(3, cb_pose2d_make(-1.5f, 0.0f, 0), cb_vec2_make(-2.0f, 1.4f));
-    assert_int_equal(cb_actions_run_chain(r.chain, r.n_chain, &p, &v, &pl, &out), CB_ACTION_CLEAR_ZONE);
-    assert_int_equal(out.type, CB_MOTION_WALK);
-    struct cb_plan_role k;
     cb_roles_make(&p, CB_PLAN_ROLE_GOALKEEPER, &k);
-    struct cb_plan_view g = fixture_view(1, cb_pose2d_make(-2.75f, 0, 0), cb_vec2_make(-2.0f, 1.4f));
+    cb_plan_init(&pl, &p);
+    struct cb_plan_view g = fixture_view(1, cb_pose2d_make(-2.75f, 0, 0), ball);
     assert_int_equal(cb_actions_run_chain(k.chain, k.n_chain, &p, &g, &pl, &out), CB_ACTION_GUARD_GOAL);
     p.zone_margin = 0.2f;
-    assert_int_equal(cb_actions_run_chain(r.chain, r.n_chain, &p, &v, &pl, &out), CB_ACTION_BLOCK);
+    assert_int_equal(defender_acts(&p, me, ball, &type), CB_ACTION_BLOCK);
 }
 
 static void test_factory_stops_a_chain_at_none(void **state)
