@@ -16,10 +16,6 @@ static void test_factory_builds_the_attacker_chain_of_the_config(void **state)
     assert_int_equal(r.chain[5], CB_ACTION_SEARCH_BALL);
 }
 
-/* The default defender: robot 3 at (-1.5, 0) facing +x, the own goal at
- * (-3, 0). The ball 0.8 m ahead at (-0.7, 0) is within near_ball (1 m) with
- * the defender behind it: it lines up to play it (align_to_goal); the ball
- * at (1.0, 0), 2.5 m away, leaves it blocking. */
 /* The factory's default defender, with a fresh plan. */
 static void default_defender(const struct cb_plan_params *p, struct cb_plan_role *r, struct cb_plan *pl)
 {
@@ -27,6 +23,10 @@ static void default_defender(const struct cb_plan_params *p, struct cb_plan_role
     cb_plan_init(pl, p);
 }
 
+/* The default defender: robot 3 at (-1.5, 0) facing +x, the own goal at
+ * (-3, 0). The ball 0.8 m ahead at (-0.7, 0) is within near_ball (1 m) with
+ * the defender behind it: it lines up to play it (align_to_goal); the ball
+ * at (1.0, 0), 2.5 m away, leaves it blocking. */
 static void test_default_defender_plays_a_ball_that_comes_to_it(void **state)
 {
     (void)state;
@@ -42,8 +42,6 @@ static void test_default_defender_plays_a_ball_that_comes_to_it(void **state)
     assert_int_equal(cb_actions_run_chain(r.chain, r.n_chain, &p, &far, &pl, &out), CB_ACTION_BLOCK);
 }
 
-/* The ball in the own penalty area (x < -2.4), the defender beside it,
- * not behind it: it goes to clear it rather than block. */
 /* What the default defender, robot 3 at me with a fresh plan, does with the
  * ball at ball (field frame); the motion type it asks for in *type. */
 static int defender_acts(const struct cb_plan_params *p, struct cb_pose2d me, struct cb_vec2 ball, int *type)
@@ -58,6 +56,8 @@ static int defender_acts(const struct cb_plan_params *p, struct cb_pose2d me, st
     return action;
 }
 
+/* The ball in the own penalty area (x < -2.4), the defender beside it,
+ * not behind it: it goes to clear it rather than block. */
 static void test_default_defender_clears_its_penalty_area(void **state)
 {
     (void)state;
