@@ -139,7 +139,7 @@ void cb_plan_default_params(struct cb_plan_params *p)
     p->turn_slowdown = 0.7f;
     p->guard_dist = 0.25f;
     p->clear_margin = 0.2f;
-    p->zone_margin = 0.2f;
+    p->zone_margin = 1.0f;
 }
 
 void cb_plan_init(struct cb_plan *pl, const struct cb_plan_params *p)

@@ -67,6 +67,20 @@ static void test_default_defender_clears_its_penalty_area(void **state)
                      CB_ACTION_CLEAR_ZONE);
 }
 
+/* The default zone reaches zone_margin (1.0 m) beyond the penalty area:
+ * 1.6 m out from the goal line, the field's full width. A ball at
+ * (-1.5, -1.8) is in it, one at (-1.3, 0) is not: the defender blocks. */
+static void test_default_defender_zone_reaches_1_6_m_out_across_the_field(void **state)
+{
+    (void)state;
+    struct cb_plan_params p = fixture_params();
+    int type;
+    struct cb_pose2d me = cb_pose2d_make(-1.0f, -1.0f, 0);
+    assert_int_equal(defender_acts(&p, me, cb_vec2_make(-1.5f, -1.8f), &type), CB_ACTION_CLEAR_ZONE);
+    assert_int_equal(defender_acts(&p, cb_pose2d_make(-2.0f, 1.0f, 0), cb_vec2_make(-1.3f, 0.0f), &type),
+                     CB_ACTION_BLOCK);
+}
+
 /* The defender's zone is the penalty area widened by zone_margin, apart
  * from the goalkeeper's clear_margin: with 0.6 and 0.2, a ball at
  * (-2.0, 1.4) (0.4 m beyond the area in x and y) is the defender's to
@@ -258,6 +272,7 @@ int main(void)
         cmocka_unit_test(test_factory_builds_the_attacker_chain_of_the_config),
         cmocka_unit_test(test_default_defender_plays_a_ball_that_comes_to_it),
         cmocka_unit_test(test_default_defender_clears_its_penalty_area),
+        cmocka_unit_test(test_default_defender_zone_reaches_1_6_m_out_across_the_field),
         cmocka_unit_test(test_defender_clears_its_own_wider_zone),
         cmocka_unit_test(test_factory_stops_a_chain_at_none),
         cmocka_unit_test(test_factory_refuses_an_unknown_role),
