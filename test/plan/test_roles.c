@@ -75,8 +75,8 @@ static void test_default_defender_zone_reaches_1_6_m_out_across_the_field(void *
     (void)state;
     struct cb_plan_params p = fixture_params();
     int type;
-    struct cb_pose2d me = cb_pose2d_make(-1.0f, -1.0f, 0);
-    assert_int_equal(defender_acts(&p, me, cb_vec2_make(-1.5f, -1.8f), &type), CB_ACTION_CLEAR_ZONE);
+    assert_int_equal(defender_acts(&p, cb_pose2d_make(-1.0f, -1.0f, 0), cb_vec2_make(-1.5f, -1.8f), &type),
+                     CB_ACTION_CLEAR_ZONE);
     assert_int_equal(defender_acts(&p, cb_pose2d_make(-2.0f, 1.0f, 0), cb_vec2_make(-1.3f, 0.0f), &type),
                      CB_ACTION_BLOCK);
 }
