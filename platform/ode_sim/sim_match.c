@@ -562,6 +562,11 @@ int sim_match_run(const struct sim_match_args *a, struct sim_match_result *res, 
         snprintf(err, err_size, "robots per team %d: must be 1..%d", a->per_team, CB_MAX_TEAM);
         return -1;
     }
+    if (a->drill_trials > 0 && (a->per_team != 1 || !(a->drill_trial_s > 0) ||
+                                a->half_s < a->drill_trials * (a->drill_trial_s + 2.0))) {
+        snprintf(err, err_size, "the drill plays one robot a team, trials of > 0 s, in a first half long enough for them");
+        return -1;
+    }
     struct match *m = calloc(1, sizeof *m);
     if (!m) {
         snprintf(err, err_size, "out of memory");
@@ -583,9 +588,14 @@ int sim_match_run(const struct sim_match_args *a, struct sim_match_result *res, 
     }
     struct sim_world *w = &m->world;
     struct takeover tk = {-1, 0, 0, 0, 0};
+    struct sim_drill drill;
+    sim_drill_init(&drill, a->seed, a->drill_trials, a->drill_trial_s);
     double t0 = wall_now(), c0 = cpu_now(), next_progress = t0 + 2.0;
     for (;;) {
         if (m->ref.finished || (a->max_s > 0 && (double)w->now * 1e-6 >= a->max_s))
+            break;
+        /* Before the referee: a drill ball that went in is moved on unseen. */
+        if (a->drill_trials > 0 && sim_drill_step(&drill, &m->ref, w, m->team, 0, (double)w->now * 1e-6, progress))
             break;
         if (sim_referee_step(&m->ref, w, SIM_CYCLE_US * 1e-6)) {
             send_gc(m, w->now);
@@ -643,7 +653,7 @@ int sim_match_run(const struct sim_match_args *a, struct sim_match_result *res, 
         res->motion_share = w->cpu_motion_s / res->cpu_s;
     }
     finish(m, res);
-    res->ball_lost += 0;
+    sim_drill_result(&drill, &res->drill);
     rc = 0;
 done:
     if (log)
@@ -688,6 +698,12 @@ void sim_match_print(FILE *f, const char *scenario, const struct sim_match_args 
     if (res->takeover_s >= 0 || a->remove_at_s > 0 || a->silence_at_s > 0)
         fprintf(f, " takeover_s=%.3f", res->takeover_s);
     fprintf(f, "\n");
+    if (a->drill_trials > 0)
+        fprintf(f, "drill: trials=%d goals=%d own_goals=%d timeouts=%d goal_rate=%.3f goal_s_mean=%.1f trial_s_mean=%.1f "
+                "trial_s=%.0f\n",
+                res->drill.trials, res->drill.goals, res->drill.own_goals, res->drill.timeouts,
+                res->drill.trials ? (double)res->drill.goals / res->drill.trials : 0.0, res->drill.goal_s_mean,
+                res->drill.trial_s_mean, a->drill_trial_s);
     for (int r = 0; r < res->robots; r++) {
         const struct sim_match_robot *o = &res->robot[r];
         fprintf(f,

@@ -13,6 +13,7 @@
 #include <stdio.h>
 
 #include "sim.h"
+#include "sim_drill.h"
 #include "sim_play_stats.h"
 
 struct sim_match_args {
@@ -29,6 +30,8 @@ struct sim_match_args {
     int remove_number;
     double silence_at_s;       /* > 0: the home attacker's team messages stop this far into play (silent takeover) */
     double ready_s;            /* > 0: READY's limit instead of the referee's 20 s (short test matches) */
+    int drill_trials;          /* > 0: the attack drill instead of a match (sim_drill.h): one home robot, this many balls */
+    double drill_trial_s;      /* s a drill trial may last */
     const char *log;           /* LCM log (telemetry, truth, CB_MATCH) or NULL */
     const char *config_dir;
     const char *away_config_dir; /* the away team's player config directory; NULL: config_dir */
@@ -61,6 +64,7 @@ struct sim_match_result {
     int finished;              /* the referee blew the final whistle */
     struct sim_match_robot robot[CB_MAX_ROBOTS];
     struct sim_play_stats play; /* reaches, touches, pushes, time fallen / removed / lost (sim_play_stats.h) */
+    struct sim_drill_result drill; /* the attack drill's figures (drill_trials > 0) */
 };
 
 /* Writes the default match: seed 1, 2 v 2, 10 min halves, market v chaser,

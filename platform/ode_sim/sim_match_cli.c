@@ -36,10 +36,15 @@ static void usage(FILE *f)
             "  --config DIR, --body FILE, --quiet, --help\n"
             "  --away-config DIR  the away team's player config (default: --config's; e.g. a plan.ini\n"
             "                     variant played against the shipped one)\n"
+            "  --drill N          the attack drill instead of a match: the home team's one robot alone (the away\n"
+            "                     robots held off), N balls at seeded random spots, one after another; each trial\n"
+            "                     ends with a goal or after --drill-seconds (default 60)\n"
             "match prints: result: scenario=match ... score=H-A goals_home goals_away falls loc_err_med msgs_sent crashes ...\n"
             "              and one robot: line per robot.\n"
             "tournament prints a game: line per game and result: scenario=tournament games win_rate draw_rate\n"
-            "              goal_diff_mean goal_diff_se loss crashes.\n");
+            "              goal_diff_mean goal_diff_se loss crashes.\n"
+            "the drill adds: drill: trials goals own_goals timeouts goal_rate goal_s_mean trial_s_mean (a timeout\n"
+            "              counted as its whole time: the figure to lower), and a trial: line per trial on stderr (no --quiet).\n");
 }
 
 int sim_match_cli_wanted(int argc, char **argv)
@@ -79,7 +84,8 @@ int sim_match_cli_main(int argc, char **argv)
 {
     struct sim_match_args a;
     sim_match_default_args(&a);
-    int tournament = 0, json = 0, quiet = 0, games = 0, jobs = 1, seed_given = 0;
+    int tournament = 0, json = 0, quiet = 0, games = 0, jobs = 1, seed_given = 0, robots_given = 0;
+    a.drill_trial_s = 60.0;
     for (int i = 1; i < argc; i++) {
         const char *opt = argv[i], *val = NULL;
         char name[64];
@@ -115,7 +121,7 @@ int sim_match_cli_main(int argc, char **argv)
         else if (strcmp(name, "--seed") == 0)
             bad = num(val, 0, 1e15, &d) || (a.seed = (uint64_t)d, seed_given = 1, 0);
         else if (strcmp(name, "--robots") == 0)
-            bad = num(val, 1, CB_MAX_TEAM, &d) || d != (int)d || (a.per_team = (int)d, 0);
+            bad = num(val, 1, CB_MAX_TEAM, &d) || d != (int)d || (a.per_team = (int)d, robots_given = 1, 0);
         else if (strcmp(name, "--half-minutes") == 0)
             bad = num(val, 0.01, 60, &d) || (a.half_s = 60.0 * d, 0);
         else if (strcmp(name, "--home") == 0)
@@ -146,6 +152,10 @@ int sim_match_cli_main(int argc, char **argv)
             a.away_config_dir = val;
         else if (strcmp(name, "--body") == 0)
             a.body_file = val;
+        else if (strcmp(name, "--drill") == 0)
+            bad = num(val, 1, 100000, &d) || d != (int)d || (a.drill_trials = (int)d, 0);
+        else if (strcmp(name, "--drill-seconds") == 0)
+            bad = num(val, 1, 3600, &a.drill_trial_s);
         else {
             fprintf(stderr, "cerberus-sim: unknown option '%s' for the match (see --scenario match --help)\n", name);
             return 2;
@@ -156,6 +166,15 @@ int sim_match_cli_main(int argc, char **argv)
         }
     }
     char err[512];
+    if (a.drill_trials > 0) {
+        if (tournament || (robots_given && a.per_team != 1)) {
+            fprintf(stderr, "cerberus-sim: --drill plays one robot in a match: no --robots but 1, no tournament\n");
+            return 2;
+        }
+        /* One robot; a first half as long as every trial could take. */
+        a.per_team = 1;
+        a.half_s = a.drill_trials * (a.drill_trial_s + 2.0) + 60.0;
+    }
     if (tournament) {
         char self[4096];
         ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);

@@ -2,8 +2,8 @@
 # The match and the tournament (platform/ode_sim/sim_match*.c,
 # sim_tournament.c, scripts/tournament.sh): a short match (6 s halves, 3 s
 # READY) plays to the final whistle with the issue's result keys, the same
-# seed gives the same match, the tournament's runners agree, bad options
-# exit 2.
+# seed gives the same match, the tournament's runners agree, the attack
+# drill counts its trials, bad options exit 2.
 set -u
 O=${O:-build}
 SIM="$O/bin/cerberus-sim"
@@ -73,7 +73,22 @@ jstrip() { sed -E 's/"(wall_s|cpu_s|rtf|cpu_rtf)":[0-9.]+//g'; }
 ta=$("$SIM" --scenario tournament --games 1 --half-minutes 0.05 --ready-seconds 2 --seed 11 --away-config "$O/tmp/away_config" | grep '^result: ')
 echo "$ta" | grep -q " away_config=$O/tmp/away_config"; check "the tournament names the away config" $?
 rm -rf "$O/tmp/away_config"
-for args in "--robots 9" "--home nobody" "--loss 2" "--half-minutes 0" "--bogus 1" "--games 0"; do
+# The attack drill: one robot, the trials end as goals, own goals or
+# timeouts, the referee counts none of them, and the same seed drills alike.
+drill="--drill 2 --drill-seconds 5 --ready-seconds 3 --seed 3"
+d1=$("$SIM" --scenario match $drill 2>"$O/tmp/drill_err.txt"); rc=$?
+check "drill runs" $rc
+echo "$d1" | grep -q '^drill: trials=2 goals=[0-9] own_goals=[0-9] timeouts=[0-9] goal_rate=[0-9.]* goal_s_mean=[0-9.]* trial_s_mean=[0-9.]* trial_s=5$'
+check "drill line" $?
+echo "$d1" | awk '/^drill:/ { for (i = 2; i <= NF; i++) { split($i, kv, "="); f[kv[1]] = kv[2] }
+  exit f["goals"] + f["own_goals"] + f["timeouts"] != 2 }'; check "every drill trial ends one way" $?
+echo "$d1" | grep -q '^result: .* robots=2 .* score=0-0 '; check "the drill's referee counts no goal" $?
+[ "$(grep -c '^trial: index=[01] spot=[-0-9.]*,[-0-9.]* result=[a-z_]* s=' "$O/tmp/drill_err.txt")" = 2 ]
+check "one trial line per trial on stderr" $?
+d2=$("$SIM" --scenario match $drill --quiet)
+[ "$(echo "$d1" | grep '^drill:')" = "$(echo "$d2" | grep '^drill:')" ]; check "the same seed drills alike" $?
+for args in "--robots 9" "--home nobody" "--loss 2" "--half-minutes 0" "--bogus 1" "--games 0" "--drill 0" \
+  "--drill 2 --robots 2" "--drill 1.5" "--drill 2 --drill-seconds 0"; do
   "$SIM" --scenario match $args >/dev/null 2>"$O/tmp/match_err.txt"; rc=$?
   [ $rc = 2 ] && grep -q "cerberus-sim:" "$O/tmp/match_err.txt"; check "bad match args '$args' exit 2" $?
 done
