@@ -7,6 +7,7 @@
 
 #include "cb/gc_packet.h"
 #include "sim.h"
+#include "referee_fixture.h"
 #include "sim_drill.h"
 #include "sim_referee.h"
 
@@ -16,25 +17,11 @@ static struct cb_player_config config;
 static struct sim_referee ref;
 static const int team[2] = {0, 1};
 
+/* The fixture's world in PLAYING. */
 static int setup(void)
 {
-    struct sim_params p;
-    struct cb_config_error e;
-    char msg[400];
-    if (cb_body_load_file("config/nao_body.ini", &body, &e) != 0 || cb_player_load_config("config", &config, &e) != 0)
+    if (referee_fixture_setup(&world, &body, &config, &ref) != 0)
         return -1;
-    sim_default_params(&p);
-    if (sim_world_create(&world, &p, &body, &config, 2, 1, msg, sizeof msg) != 0)
-        return -1;
-    int number[2] = {2, 2};
-    struct sim_referee_params rp;
-    sim_referee_default_params(&rp);
-    sim_referee_init(&ref, &rp, 2, team, number, 1, 2);
-    for (int r = 0; r < 2; r++) {
-        double pose[3];
-        sim_referee_kickoff_pose(&ref, r, pose);
-        sim_robot_place(&world, r, pose[0], pose[1], pose[2], config.motion.stand_pose, 0.0);
-    }
     /* INITIAL, READY, SET: to PLAYING. */
     for (int i = 0; i < 2305; i++) {
         sim_referee_step(&ref, &world, 0.01);
