@@ -62,6 +62,7 @@ void sim_match_default_args(struct sim_match_args *a)
     a->away = CB_PLAN_CHASER;
     a->width = 320;
     a->remove_number = 2;
+    a->drill_trial_s = 60.0; /* used only with drill_trials > 0 */
     a->config_dir = "config";
     a->body_file = "config/nao_body.ini";
 }
@@ -700,7 +701,7 @@ void sim_match_print(FILE *f, const char *scenario, const struct sim_match_args 
     fprintf(f, "\n");
     if (a->drill_trials > 0)
         fprintf(f, "drill: trials=%d goals=%d own_goals=%d timeouts=%d goal_rate=%.3f goal_s_mean=%.1f trial_s_mean=%.1f "
-                "trial_s=%.0f\n",
+                "trial_s=%g\n",
                 res->drill.trials, res->drill.goals, res->drill.own_goals, res->drill.timeouts,
                 res->drill.trials ? (double)res->drill.goals / res->drill.trials : 0.0, res->drill.goal_s_mean,
                 res->drill.trial_s_mean, a->drill_trial_s);

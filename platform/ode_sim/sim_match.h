@@ -68,7 +68,7 @@ struct sim_match_result {
 };
 
 /* Writes the default match: seed 1, 2 v 2, 10 min halves, market v chaser,
- * 15 fps at 320 px, no loss. */
+ * 15 fps at 320 px, no loss, no drill (60 s trials when one is asked for). */
 void sim_match_default_args(struct sim_match_args *a);
 /* Plays one match. Progress lines go to progress (may be NULL). Returns 0,
  * or -1 with a message in err. */

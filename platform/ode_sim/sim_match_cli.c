@@ -85,7 +85,6 @@ int sim_match_cli_main(int argc, char **argv)
     struct sim_match_args a;
     sim_match_default_args(&a);
     int tournament = 0, json = 0, quiet = 0, games = 0, jobs = 1, seed_given = 0, robots_given = 0;
-    a.drill_trial_s = 60.0;
     for (int i = 1; i < argc; i++) {
         const char *opt = argv[i], *val = NULL;
         char name[64];
